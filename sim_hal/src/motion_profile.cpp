@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "driftless/sim_hal/random.hpp"
+#include "smoothstep.hpp"
 
 namespace driftless::sim {
 namespace {
@@ -15,11 +16,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // small enough for a truncation error far below 1e-9 rad/s, large enough for round-off.
 constexpr double kDifferenceStep_s = 1e-4;
 
-// Quintic smoothstep: value, slope and second derivative all continuous at both ends, so
-// the body rate (which needs the second derivative of heading) has no jumps.
-double smoothstep(double x) { return x * x * x * (10.0 + x * (-15.0 + 6.0 * x)); }
-double smoothstep_slope(double x) { return 30.0 * x * x * (1.0 - x) * (1.0 - x); }
-double smoothstep_integral(double x) { return x * x * x * x * (2.5 + x * (-3.0 + x)); }
 
 Eigen::Vector3d euler_rates_to_body_rate(const Eigen::Vector3d& euler, const Eigen::Vector3d& euler_rate) {
   const double sr = std::sin(euler.x());
@@ -74,6 +70,9 @@ MotionProfile::MotionProfile(const MotionProfileConfig& config, double gravity_m
     if (!(table->axis_b.norm() > 1e-12)) throw std::invalid_argument("turntable: axis_b must be non-zero");
     turntable_axis_b_ = table->axis_b.normalized();
     initial_attitude_ = attitude_from_euler(table->roll_rad, table->pitch_rad, table->yaw_rad);
+  } else if (const auto* rig = std::get_if<RotaryTableMotion>(&config_)) {
+    rotary_table_ = std::make_shared<const RotaryTableKinematics>(rig->procedure);
+    initial_attitude_ = rotary_table_->attitude(0.0);
   } else {
     const auto& flight = std::get<FlightMotion>(config_);
     validate_flight(flight);
@@ -82,7 +81,8 @@ MotionProfile::MotionProfile(const MotionProfileConfig& config, double gravity_m
       const FlightLeg& leg = flight.legs[k];
       const FlightLeg& previous = flight.legs[k == 0 ? flight.legs.size() - 1 : k - 1];
       leg_start_s_.push_back(start);
-      // Over the transition the mean of the quintic ramp is the mean of its end values.
+      // Leg changes follow the quintic smoothstep, so the body rate (which needs the second
+    // derivative of heading) has no jumps. Over the transition the mean of the quintic ramp is the mean of its end values.
       leg_heading_gain_.push_back(flight.transition_s * 0.5 * (previous.turn_rate_radps + leg.turn_rate_radps) +
                                   (leg.duration_s - flight.transition_s) * leg.turn_rate_radps);
       start += leg.duration_s;
@@ -137,10 +137,10 @@ MotionProfile::FlightState MotionProfile::flight_state(double t_s) const {
     state = {heading + previous.turn_rate_radps * tau, previous.turn_rate_radps, previous.climb_angle_rad, 0.0};
   } else if (tau < transition) {
     const double x = tau / transition;
-    state.heading_rad = heading + previous.turn_rate_radps * tau + turn_change * transition * smoothstep_integral(x);
-    state.heading_rate_radps = previous.turn_rate_radps + turn_change * smoothstep(x);
-    state.climb_rad = previous.climb_angle_rad + climb_change * smoothstep(x);
-    state.climb_rate_radps = climb_change * smoothstep_slope(x) / transition;
+    state.heading_rad = heading + previous.turn_rate_radps * tau + turn_change * transition * smooth::integral(x);
+    state.heading_rate_radps = previous.turn_rate_radps + turn_change * smooth::step(x);
+    state.climb_rad = previous.climb_angle_rad + climb_change * smooth::step(x);
+    state.climb_rate_radps = climb_change * smooth::slope(x) / transition;
   } else {
     state.heading_rad = heading + transition * 0.5 * (previous.turn_rate_radps + leg.turn_rate_radps) +
                         leg.turn_rate_radps * (tau - transition);
@@ -187,6 +187,11 @@ BodyKinematics MotionProfile::at(double t_s) const {
     k.omega_nb_b = table->rate_radps * turntable_axis_b_;
     return k;
   }
+  if (rotary_table_) {
+    k.omega_nb_b = rotary_table_->body_rate(t_s);
+    k.alpha_nb_b = rotary_table_->body_accel(t_s);
+    return k;
+  }
   k.omega_nb_b = flight_body_rate(t_s);
   k.alpha_nb_b =
       (flight_body_rate(t_s + kDifferenceStep_s) - flight_body_rate(t_s - kDifferenceStep_s)) / (2.0 * kDifferenceStep_s);
@@ -204,6 +209,7 @@ Eigen::Quaterniond MotionProfile::reference_attitude(double t_s) const {
   if (std::holds_alternative<StationaryMotion>(config_)) return initial_attitude_;
   if (const auto* table = std::get_if<TurntableMotion>(&config_))
     return initial_attitude_ * Eigen::Quaterniond(Eigen::AngleAxisd(table->rate_radps * t_s, turntable_axis_b_));
+  if (rotary_table_) return rotary_table_->attitude(t_s);
   const Eigen::Vector3d e = flight_euler(t_s);
   return attitude_from_euler(e.x(), e.y(), e.z());
 }

@@ -6,7 +6,8 @@
 namespace driftless::sim {
 namespace {
 
-constexpr std::array<std::string_view, 5> kScenarioNames{"lab", "thermal", "flight", "shock", "turntable"};
+constexpr std::array<std::string_view, 6> kScenarioNames{"lab",   "thermal",   "flight",
+                                                        "shock", "turntable", "calibration-rig"};
 constexpr std::array<std::string_view, 4> kPresetNames{"datasheet", "real_part", "ideal", "perfect"};
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kGravity = 9.80665;
@@ -54,6 +55,13 @@ std::optional<Scenario> make_scenario(std::string_view name, UnitPreset preset) 
     s.description = "on a rate table turning at 10 °/s about the body z axis";
     w.motion = TurntableMotion{.axis_b = Eigen::Vector3d::UnitZ(), .rate_radps = 10.0 * kDegToRad};
     s.default_duration_s = 600.0;
+  } else if (name == "calibration-rig") {
+    s.description =
+        "calibration rig: rotary table (vertical axis), six orientations, each 50 s at rest then swung "
+        "0/+90/-90/+90/-90/0 deg at 30 deg/s, 10 s reorientation between them (docs/sim.md)";
+    const RotaryTableMotion rig;
+    w.motion = rig;
+    s.default_duration_s = procedure_duration_s(rig.procedure) + 10.0;
   } else {
     return std::nullopt;
   }

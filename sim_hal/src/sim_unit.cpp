@@ -49,7 +49,7 @@ std::vector<TruthSample> TruthRing::drain() {
 std::array<double, 2> SimUnit::chip_clock_errors(const SimUnitConfig& config, std::uint64_t seed) {
   if (config.clock_frequency_error) return *config.clock_frequency_error;
   if (config.identical_chip_clocks) return {0.0, 0.0};
-  Rng rng(seed, kChipClockStream);
+  Rng rng(config.unit_seed.value_or(seed), kChipClockStream);
   const double first = rng.symmetric(config.max_clock_error);
   const double second = rng.symmetric(config.max_clock_error);
   return {first, second};
@@ -57,7 +57,7 @@ std::array<double, 2> SimUnit::chip_clock_errors(const SimUnitConfig& config, st
 
 SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
     : config_(config),
-      world_(std::make_unique<World>(config.world, seed)),
+      world_(std::make_unique<World>(config.world, seed, config.unit_seed)),
       bus_(clock_, config.bus),
       fault_runner_(*this),
       pwm_(config.pwm),

@@ -48,15 +48,32 @@ SensorErrorModel make_error_model(const SensorErrorSpec& spec, std::uint64_t see
   return SensorErrorModel(spec, draw_error_parameters(spec, rng));
 }
 
+// The servo draws its two end-point offsets first from its stream, then one repeatability
+// error per move. For a unit seed the offsets are drawn here as the servo itself would draw
+// them and handed over as a spread-free nominal; the servo still consumes its two draws from
+// the run's stream, so unit_seed == seed reproduces the single-seed servo bit for bit.
+ServoModel make_servo(const ServoConfig& config, std::uint64_t seed, std::optional<std::uint64_t> unit_seed, int servo) {
+  if (!unit_seed) return ServoModel(config, Rng(seed, rng_stream::servo(servo)));
+  validate(config);
+  Rng unit_rng(*unit_seed, rng_stream::servo(servo));
+  ServoConfig unit = config;
+  for (std::size_t end = 0; end < 2; ++end)
+    unit.endpoint_offset_nominal_rad[end] = config.endpoint_offset_nominal_rad[end] +
+                                            unit_rng.symmetric(config.endpoint_offset_spread_rad);
+  unit.endpoint_offset_spread_rad = 0.0;
+  return ServoModel(unit, Rng(seed, rng_stream::servo(servo)));
+}
+
 }  // namespace
 
-World::World(const WorldConfig& config, std::uint64_t seed)
+World::World(const WorldConfig& config, std::uint64_t seed, std::optional<std::uint64_t> unit_seed)
     : config_(config),
       motion_(config.motion, earth::normal_gravity_mps2(config.latitude_rad, config.height_m), seed),
       gravity_mps2_(earth::normal_gravity_mps2(config.latitude_rad, config.height_m)),
       step_ns_(hal::from_seconds(config.step_s)),
       bias_update_steps_(1),
-      errors_{make_error_model(config.sensors[0], seed, 0), make_error_model(config.sensors[1], seed, 1)},
+      errors_{make_error_model(config.sensors[0], unit_seed.value_or(seed), 0),
+              make_error_model(config.sensors[1], unit_seed.value_or(seed), 1)},
       noise_rng_{Rng(seed, rng_stream::white_noise(0)), Rng(seed, rng_stream::white_noise(1))} {
   validate_config(config_);
   if (step_ns_ <= 0 || step_ns_ > kMaxStep_ns) throw std::invalid_argument("world config: step_s must be in (0, 1 ms]");
@@ -68,7 +85,7 @@ World::World(const WorldConfig& config, std::uint64_t seed)
   const double ambient = ambient_temperature_c(config_.temperature, 0.0);
   for (int i = 0; i < 2; ++i) {
     const auto index = static_cast<std::size_t>(i);
-    grid_.servos[index] = ServoModel(config_.servos[index], Rng(seed, rng_stream::servo(i)));
+    grid_.servos[index] = make_servo(config_.servos[index], seed, unit_seed, i);
     grid_.die_temp_c[index] = ambient + config_.die[index].offset_c;
     grid_.in_run_rng[index] = Rng(seed, rng_stream::in_run_bias(i));
     grid_.gyro_in_run[index] = InRunBias(config_.sensors[index].gyro, grid_.in_run_rng[index]);

@@ -9,5 +9,6 @@ driftless_add_gtest(sim_chips_tests
     test_mpu6050_dlpf.cpp
     test_pca9685.cpp
     test_sim_unit.cpp
+    test_calibration_rig_unit.cpp
   LIBS driftless::sim_hal
   LABELS sim_chips)

@@ -7,8 +7,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <variant>
 #include <vector>
+
+#include "driftless/sim_hal/rotary_table_motion.hpp"
 
 namespace driftless::sim {
 
@@ -57,7 +60,12 @@ struct FlightMotion {
   BodyVibrationConfig vibration;
 };
 
-using MotionProfileConfig = std::variant<StationaryMotion, TurntableMotion, FlightMotion>;
+// The calibration rig (rotary_table_motion.hpp): six orientations, rest, swings, reorientation.
+struct RotaryTableMotion {
+  RotaryTableProcedure procedure;
+};
+
+using MotionProfileConfig = std::variant<StationaryMotion, TurntableMotion, FlightMotion, RotaryTableMotion>;
 
 struct BodyKinematics {
   Eigen::Vector3d omega_nb_b = Eigen::Vector3d::Zero();  // rate of B relative to N, in B
@@ -100,6 +108,7 @@ class MotionProfile {
 
   MotionProfileConfig config_;
   double gravity_mps2_;
+  std::shared_ptr<const RotaryTableKinematics> rotary_table_;  // shared: profiles are copied
   Eigen::Quaterniond initial_attitude_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d turntable_axis_b_ = Eigen::Vector3d::UnitZ();
   std::vector<double> leg_start_s_;       // within one cycle

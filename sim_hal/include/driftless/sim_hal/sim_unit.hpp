@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "driftless/sim_hal/calibration_truth.hpp"
 #include "driftless/sim_hal/fault_script.hpp"
 #include "driftless/sim_hal/mpu6050_model.hpp"
 #include "driftless/sim_hal/pca9685_model.hpp"
@@ -37,6 +38,11 @@ struct SimUnitConfig {
   double max_clock_error = 1e-3;
   bool identical_chip_clocks = false;
   std::optional<std::array<double, 2>> clock_frequency_error;
+  // Unset: the run seed draws everything. Set: it draws the unit's fixed parameters (sensor
+  // errors, servo end-point offsets, chip clock errors) while the run seed draws noise, in-run
+  // bias walks and servo repeatability, so a calibration run and a later run with another
+  // seed are the same unit (see World's constructor).
+  std::optional<std::uint64_t> unit_seed;
   Pca9685Config pwm;
   std::array<EdgeSelect, 2> data_ready_edges = {EdgeSelect::rising, EdgeSelect::rising};
   std::size_t truth_capacity = 1 << 16;  // samples kept in the ring when no sink is set
@@ -78,6 +84,9 @@ class SimUnit {
   Mpu6050Model& imu(int sensor);
   Pca9685Model& pwm() { return pwm_; }
   World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  // The true calibration-relevant parameters (calibration_truth.hpp).
+  UnitCalibrationTruth calibration_truth() const { return sim::calibration_truth(*world_); }
   SimGpioLine& line(int sensor);
   const TruthRing& truth() const { return truth_; }
   std::vector<TruthSample> drain_truth() { return truth_.drain(); }

@@ -22,8 +22,13 @@ namespace driftless::sim {
 
 class World : public ImuSignalSource {
  public:
-  // Throws std::invalid_argument for an unusable configuration.
-  World(const WorldConfig& config, std::uint64_t seed);
+  // `seed` draws everything that differs from run to run: white noise, in-run bias walks, each
+  // servo move's repeatability, gear chatter, airframe vibration. With `unit_seed` set, the
+  // unit's fixed parameters (each sensor's turn-on errors incl. scale/misalignment and
+  // g-sensitivity, each servo's end-point offsets) come from it instead, so two runs with one
+  // unit seed are the same unit with different noise; unit_seed == seed gives the same world
+  // as no unit seed. Throws std::invalid_argument for an unusable configuration.
+  World(const WorldConfig& config, std::uint64_t seed, std::optional<std::uint64_t> unit_seed = std::nullopt);
 
   // Moves the world forward to `t` (any increment; a time in the past is ignored and counted).
   void advance_to(hal::TimeNs t);
@@ -43,6 +48,7 @@ class World : public ImuSignalSource {
   hal::TimeNs now() const { return current_.t; }
   const WorldConfig& config() const { return config_; }
   const MotionProfile& motion() const { return motion_; }
+  // The drawn fixed parameters of sensor 0 or 1 (C_g, C_a, G, turn-on bias, temperature terms).
   const SensorErrorParameters& error_parameters(int sensor) const;
   const ServoModel& servo(int servo) const;
   Eigen::Matrix3d sensor_to_body(int sensor) const;  // R_i(θ_i) now
