@@ -12,7 +12,7 @@ function(driftless_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-set(DRIFTLESS_TEST_AREAS "estimator;sim_chips;sim_physics;drivers;mavlink;allan;firmware;tools;structure"
+set(DRIFTLESS_TEST_AREAS "estimator;sim_chips;sim_physics;drivers;mavlink;allan;firmware;tools;calibrate;structure;hardware"
     CACHE STRING "Test folders to build (a developer may narrow it to the area at hand)")
 foreach(area ${DRIFTLESS_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

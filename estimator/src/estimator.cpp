@@ -6,11 +6,21 @@ template <typename Scalar>
 Estimator<Scalar>::Estimator(const EstimatorConfig& config)
     : config_(config),
       nominal_dt_s_(1.0 / config.sample_rate_hz),
-      gyro_scale_inverse_{config.gyro_scale_inverse[0].cast<Scalar>(), config.gyro_scale_inverse[1].cast<Scalar>()},
-      accel_scale_inverse_{config.accel_scale_inverse[0].cast<Scalar>(), config.accel_scale_inverse[1].cast<Scalar>()},
+      correction_{sensor_correction<Scalar>(config.sensor_calibration[0]), sensor_correction<Scalar>(config.sensor_calibration[1])},
       settle_(config.schedule.settle_s),
       gyro_(config.gyro, nominal_dt_s_),
       accel_(config.accel, nominal_dt_s_) {}
+
+template <typename Scalar>
+typename Estimator<Scalar>::CorrectedSensor Estimator<Scalar>::correct(std::size_t sensor, const Sample& sample) const {
+  const SensorCorrectionT<Scalar>& c = correction_[sensor];
+  CorrectedSensor out;
+  out.accel.noalias() = c.accel_inverse * sample.accel_mps2[sensor];
+  // g-sensitivity is compensated with the sensor's own specific force: it is what the gyro felt.
+  out.gyro.noalias() = c.gyro_inverse * sample.gyro_radps[sensor];
+  out.gyro.noalias() -= c.gyro_g_compensation * out.accel;
+  return out;
+}
 
 template <typename Scalar>
 void Estimator<Scalar>::reset() {
@@ -48,8 +58,9 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step_single(int sen
   std::array<double, kSensorCount> commands{static_cast<double>(sample.command_rad[0]), static_cast<double>(sample.command_rad[1])};
   out_.settled = settle_.update(sample.t_s, commands);
   const Mat3T<Scalar> to_body = sensor_to_body<Scalar>(config_.geometry, sensor, sample.command_rad[k]);
-  out_.sensor_gyro_radps[k].noalias() = to_body * (gyro_scale_inverse_[k] * sample.gyro_radps[k] - gyro_.bias(sensor));
-  out_.sensor_accel_mps2[k].noalias() = to_body * (accel_scale_inverse_[k] * sample.accel_mps2[k] - accel_.bias(sensor));
+  const CorrectedSensor corrected = correct(k, sample);
+  out_.sensor_gyro_radps[k].noalias() = to_body * (corrected.gyro - gyro_.bias(sensor));
+  out_.sensor_accel_mps2[k].noalias() = to_body * (corrected.accel - accel_.bias(sensor));
   out_.sensor_gyro_radps[1 - k].setZero();
   out_.sensor_accel_mps2[1 - k].setZero();
   out_.gyro_radps = out_.sensor_gyro_radps[k];
@@ -70,8 +81,9 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     to_body[k] = sensor_to_body<Scalar>(config_.geometry, i, sample.command_rad[k]);
-    gyro_b[k].noalias() = to_body[k] * (gyro_scale_inverse_[k] * sample.gyro_radps[k]);
-    accel_b[k].noalias() = to_body[k] * (accel_scale_inverse_[k] * sample.accel_mps2[k]);
+    const CorrectedSensor corrected = correct(k, sample);
+    gyro_b[k].noalias() = to_body[k] * corrected.gyro;
+    accel_b[k].noalias() = to_body[k] * corrected.accel;
   }
 
   if (out_.settled[0] && out_.settled[1]) {

@@ -1,6 +1,7 @@
 #include "driftless/estimator/estimator_config.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -33,7 +34,19 @@ bool is_rotation(const Eigen::Matrix3d& m) {
          std::abs(m.determinant() - 1.0) < 1e-6;
 }
 
+constexpr double kMaxEndpointDeviationRad = 5.0 * 3.14159265358979323846 / 180.0;
+
+bool plausible_scale_matrix(const Eigen::Matrix3d& m) {
+  return m.allFinite() && (m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 0.2;
+}
+
 }  // namespace
+
+void apply_calibration(const Calibration& calibration, EstimatorConfig& config) {
+  config.sensor_calibration = calibration.sensors;
+  config.geometry.endpoints = calibration.endpoints;
+  config.calibration_id = calibration.id;
+}
 
 int observability_rank(const Geometry& geometry, double amplitude_rad) {
   Eigen::Matrix<double, 12, 6> stacked;
@@ -87,10 +100,36 @@ std::vector<ConfigError> validate(const EstimatorConfig& c) {
   check_filter(c.gyro, "gyro", errors);
   check_filter(c.accel, "accel", errors);
   for (std::size_t i = 0; i < kSensorCount; ++i) {
-    if (!c.gyro_scale_inverse[i].allFinite() || std::abs(c.gyro_scale_inverse[i].determinant()) < 1e-6)
-      errors.push_back({indexed("calibration.gyro_scale_inverse", i), "must be a finite, invertible matrix"});
-    if (!c.accel_scale_inverse[i].allFinite() || std::abs(c.accel_scale_inverse[i].determinant()) < 1e-6)
-      errors.push_back({indexed("calibration.accel_scale_inverse", i), "must be a finite, invertible matrix"});
+    const SensorCalibration& cal = c.sensor_calibration[i];
+    const std::string sensor = "calibration." + indexed("sensor", i) + ".";
+    // A real part is within a few per cent of nominal; anything far off is a wrong file or units.
+    if (!plausible_scale_matrix(cal.accel_scale_misalignment))
+      errors.push_back({sensor + "accel_scale_misalignment", "must be within 0.2 of the identity in every element"});
+    if (!plausible_scale_matrix(cal.gyro_scale_misalignment))
+      errors.push_back({sensor + "gyro_scale_misalignment", "must be within 0.2 of the identity in every element"});
+    if (!cal.gyro_g_sensitivity.allFinite() || cal.gyro_g_sensitivity.cwiseAbs().maxCoeff() > 1e-2)
+      errors.push_back({sensor + "gyro_g_sensitivity_s", "must be finite and below 0.01 s (5.6 °/s per g) in every element"});
+    if (const auto& ends = c.geometry.endpoints[i]) {
+      const std::string servo = "calibration." + indexed("servo", i) + ".";
+      for (std::size_t end = 0; end < 2; ++end) {
+        const std::string name = servo + (end == kMinusEnd ? "minus" : "plus");
+        if (!is_rotation(ends->sensor_to_body[end])) {
+          errors.push_back({name + "_sensor_to_body", "must be a proper rotation matrix (orthonormal, determinant +1)"});
+        } else if (std::isfinite(ends->angle_rad[end]) && c.geometry.axis[i].allFinite()) {
+          // A real end point is within a few degrees of the nominal one; far off means the file is
+          // another unit's, or its ends are swapped.
+          const Eigen::Matrix3d nominal =
+              rotation_about<double>(c.geometry.axis[i], ends->angle_rad[end]) * c.geometry.mounting[i];
+          const double cos_angle = std::clamp(((nominal.transpose() * ends->sensor_to_body[end]).trace() - 1.0) / 2.0, -1.0, 1.0);
+          if (std::acos(cos_angle) > kMaxEndpointDeviationRad)
+            errors.push_back({name + "_sensor_to_body",
+                              "is more than 5° from geometry.axis/mounting at its angle: another unit's file, or minus "
+                              "and plus swapped"});
+        }
+        if (!std::isfinite(ends->angle_rad[end]) || (end == kMinusEnd) != (ends->angle_rad[end] < 0.0))
+          errors.push_back({name + "_angle_rad", "must be finite and on its own side of zero"});
+      }
+    }
   }
   return errors;
 }

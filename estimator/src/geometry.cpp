@@ -16,7 +16,12 @@ Mat3T<Scalar> rotation_about(const Vec3T<Scalar>& u, Scalar angle_rad) {
 template <typename Scalar>
 Mat3T<Scalar> sensor_to_body(const Geometry& geometry, int sensor, Scalar angle_rad) {
   const auto i = static_cast<std::size_t>(sensor);
-  return rotation_about<Scalar>(geometry.axis[i].cast<Scalar>(), angle_rad) * geometry.mounting[i].cast<Scalar>();
+  const Vec3T<Scalar> axis = geometry.axis[i].cast<Scalar>();
+  if (!geometry.endpoints[i]) return rotation_about<Scalar>(axis, angle_rad) * geometry.mounting[i].cast<Scalar>();
+  const EndpointCalibration& ends = *geometry.endpoints[i];
+  const auto end = static_cast<std::size_t>(angle_rad >= Scalar(0) ? kPlusEnd : kMinusEnd);
+  const Scalar offset = angle_rad - static_cast<Scalar>(ends.angle_rad[end]);
+  return rotation_about<Scalar>(axis, offset) * ends.sensor_to_body[end].cast<Scalar>();
 }
 
 template Mat3T<double> rotation_about<double>(const Vec3T<double>&, double);

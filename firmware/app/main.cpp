@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "driftless/csv/csv_error.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/config_file.hpp"
 #include "driftless/firmware/superloop.hpp"
 #include "driftless/hal/posix/serial_port.hpp"
@@ -33,10 +34,13 @@ struct Options {
   std::string preset = "datasheet";
   double duration_s = -1.0;
   std::uint64_t seed = 1;
+  std::optional<std::uint64_t> unit_seed;
   std::string serial = "none";
   int baud = 0;
   std::string record_path;
   std::string truth_path;
+  std::string calibration_path;
+  bool uncalibrated = false;
   bool quiet = false;
 };
 
@@ -67,7 +71,9 @@ int main(int argc, char** argv) {
   CLI::App cli{"driftless: firmware of the DriftLess rotating dual-IMU unit (simulated unit by default)"};
   cli.footer(
       "Examples:\n"
-      "  driftless --scenario lab --duration 600 --record run.tlog --truth truth.csv\n"
+      "  driftless --scenario lab --duration 600 --uncalibrated --record run.tlog --truth truth.csv\n"
+      "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog   # then driftless-calibrate cal.tlog\n"
+      "  driftless --scenario lab --calibration calibration.toml\n"
       "  driftless --serial pty          # then: driftless-recv /dev/pts/N --out run/\n"
       "  driftless --hal linux --config /etc/driftless/driftless.toml --serial /dev/ttyS0");
   cli.add_option("--hal", o.hal, "sim (default), linux (i2c-dev, libgpiod, sysfs PWM) or mcp2221 (USB bridge)")
@@ -77,10 +83,15 @@ int main(int argc, char** argv) {
   cli.add_option("--preset", o.preset, "simulated sensor grade: " + join(sim::preset_names()));
   cli.add_option("--duration", o.duration_s, "seconds of unit time (simulated: the scenario's length; hardware: forever)");
   cli.add_option("--seed", o.seed, "seed of the simulated unit (same seed, same bytes)");
+  cli.add_option("--unit-seed", o.unit_seed,
+                 "simulated unit only: draw the unit's fixed errors from this seed and the noise from --seed, so a "
+                 "calibration run and a later run are the same unit (default: both from --seed)");
   cli.add_option("--serial", o.serial, "none, pty (creates one and prints its path) or a serial device");
   cli.add_option("--baud", o.baud, "serial baud rate (overrides link.baud)");
   cli.add_option("--record", o.record_path, "write the stream as a MAVLink tlog");
   cli.add_option("--truth", o.truth_path, "simulated unit only: write the ground truth CSV");
+  cli.add_option("--calibration", o.calibration_path, "calibration file from driftless-calibrate (overrides [calibration] file)");
+  cli.add_flag("--uncalibrated", o.uncalibrated, "run without a calibration on purpose (nominal scale, g-sensitivity, end points)");
   cli.add_flag("--quiet", o.quiet, "no progress line");
   CLI11_PARSE(cli, argc, argv);
 
@@ -92,8 +103,14 @@ int main(int argc, char** argv) {
     config = *load.config;
   }
   if (o.baud != 0) config.link.baud = o.baud;
+  const fw::CalibrationChoice calibration = fw::choose_calibration(config, o.calibration_path, o.uncalibrated);
+  if (!calibration.ok) {
+    for (std::size_t i = 0; i + 1 < calibration.errors.size(); ++i) std::fprintf(stderr, "%s\n", calibration.errors[i].c_str());
+    return fail(calibration.errors.back());
+  }
   const bool simulated = o.hal == "sim";
   if (!simulated && !o.truth_path.empty()) return fail("--truth exists only for the simulated unit (--hal sim)");
+  if (!simulated && o.unit_seed) return fail("--unit-seed exists only for the simulated unit (--hal sim)");
 
   std::optional<sim::Scenario> scenario;
   if (simulated) {
@@ -102,6 +119,7 @@ int main(int argc, char** argv) {
     scenario = sim::make_scenario(o.scenario, *preset);
     if (!scenario) return fail("unknown --scenario '" + o.scenario + "'; choose one of " + join(sim::scenario_names()));
     if (o.duration_s < 0.0) o.duration_s = scenario->default_duration_s;
+    scenario->unit.unit_seed = o.unit_seed;
   }
   if (o.duration_s == 0.0 && simulated) return fail("--duration must be positive for the simulated unit");
 
@@ -213,9 +231,12 @@ int main(int argc, char** argv) {
   if (!drained) std::fprintf(stderr, "driftless: the link did not take the last %zu queued bytes\n", loop.tx().queued_bytes());
 
   app::RunFacts facts;
-  facts.title = simulated ? fmt::format("{} scenario, {} sensors, seed {}", o.scenario, o.preset, o.seed) : "--hal " + o.hal;
+  facts.title = simulated ? fmt::format("{} scenario, {} sensors, seed {}{}", o.scenario, o.preset, o.seed,
+                                        o.unit_seed ? fmt::format(", unit seed {}", *o.unit_seed) : std::string())
+                          : "--hal " + o.hal;
   facts.unit_seconds = hal::to_seconds(clock.now() - loop.boot_time());
   facts.wall_seconds = wall_seconds();
+  facts.calibration = calibration.description;
   facts.frames_recorded = recorder ? recorder->records() : 0;
   facts.link_stalls = paced ? paced->stalls() : 0;
   std::fputs(app::format_summary(facts, loop, averager, sim_board.get()).c_str(), stdout);

@@ -46,6 +46,7 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
   out += fmt::format("driftless: {}: {:.1f} s of unit time in {:.1f} s wall", facts.title, facts.unit_seconds, facts.wall_seconds);
   if (facts.wall_seconds > 0.0) out += fmt::format(" ({:.0f}x real time)", facts.unit_seconds / facts.wall_seconds);
   out += "\n";
+  if (!facts.calibration.empty()) out += "  " + facts.calibration + "\n";
   std::uint32_t overflows = 0, i2c = 0, resets = 0;
   for (int s = 0; s < 2; ++s) {
     const auto& k = loop.imu(s).counters();

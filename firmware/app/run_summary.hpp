@@ -27,6 +27,7 @@ class OutputAverager final : public fw::SampleObserver {
 
 struct RunFacts {
   std::string title;          // e.g. "lab scenario, datasheet sensors, seed 1"
+  std::string calibration;    // which calibration the estimator ran with
   double unit_seconds = 0.0;  // time the unit ran
   double wall_seconds = 0.0;
   std::uint64_t frames_recorded = 0;

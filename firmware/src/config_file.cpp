@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -11,137 +12,13 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "toml_table_reader.hpp"
+
 namespace driftless::fw {
 namespace {
 
-int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
-
-// Integers count as numbers too: "dwell_s = 10" must not be an error.
-std::optional<double> number_of(const toml::node* node) {
-  if (node == nullptr || !(node->is_floating_point() || node->is_integer())) return std::nullopt;
-  return node->value<double>();
-}
-
-// Reads the keys of one table into typed fields, recording an issue for every key that is of the
-// wrong type or out of place, and for every key it does not know.
-class TableReader {
- public:
-  TableReader(const toml::table& table, std::string prefix, const std::string& file, std::vector<ConfigIssue>& issues)
-      : table_(table), prefix_(std::move(prefix)), file_(file), issues_(issues) {}
-
-  ~TableReader() {
-    for (auto&& [key, node] : table_) {
-      if (known_.count(std::string(key.str())) == 0)
-        issues_.push_back({file_, line_of(node), field(key.str()), "unknown key (misspelt, or from a newer version?)"});
-    }
-  }
-  TableReader(const TableReader&) = delete;
-  TableReader& operator=(const TableReader&) = delete;
-
-  std::string field(std::string_view key) const { return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key); }
-
-  void number(std::string_view key, double& out) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    if (auto v = number_of(node)) {
-      out = *v;
-    } else {
-      issue(*node, key, "must be a number");
-    }
-  }
-
-  template <typename Int>
-  void integer(std::string_view key, Int& out, long long min, long long max) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const auto v = node->value_exact<std::int64_t>();
-    if (!v) {
-      issue(*node, key, "must be a whole number");
-    } else if (*v < min || *v > max) {
-      issue(*node, key, fmt::format("must be between {} and {} (is {})", min, max, *v));
-    } else {
-      out = static_cast<Int>(*v);
-    }
-  }
-
-  void boolean(std::string_view key, bool& out) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    if (auto v = node->value_exact<bool>()) {
-      out = *v;
-    } else {
-      issue(*node, key, "must be true or false");
-    }
-  }
-
-  void text(std::string_view key, std::string& out) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    if (auto v = node->value_exact<std::string>()) {
-      out = *v;
-    } else {
-      issue(*node, key, "must be a string");
-    }
-  }
-
-  void vector3(std::string_view key, Eigen::Vector3d& out) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const toml::array* a = node->as_array();
-    if (a == nullptr || a->size() != 3 || !read_numbers(*a, out.data(), 3)) issue(*node, key, "must be an array of three numbers");
-  }
-
-  void matrix3(std::string_view key, Eigen::Matrix3d& out) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const toml::array* rows = node->as_array();
-    bool ok = rows != nullptr && rows->size() == 3;
-    for (std::size_t r = 0; ok && r < 3; ++r) {
-      const toml::node* row_node = rows->get(r);
-      const toml::array* row = row_node != nullptr ? row_node->as_array() : nullptr;
-      Eigen::Vector3d v;
-      ok = row != nullptr && row->size() == 3 && read_numbers(*row, v.data(), 3);
-      if (ok) out.row(static_cast<Eigen::Index>(r)) = v.transpose();
-    }
-    if (!ok) issue(*node, key, "must be three rows of three numbers, e.g. [[1,0,0],[0,1,0],[0,0,1]]");
-  }
-
-  const toml::table* subtable(std::string_view key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return nullptr;
-    if (const toml::table* t = node->as_table()) return t;
-    issue(*node, key, "must be a table");
-    return nullptr;
-  }
-
-  int line(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    return node != nullptr ? line_of(*node) : 0;
-  }
-
- private:
-  const toml::node* find(std::string_view key) {
-    known_.insert(std::string(key));
-    return table_.get(key);
-  }
-  static bool read_numbers(const toml::array& a, double* out, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto v = number_of(a.get(i));
-      if (!v) return false;
-      out[i] = *v;
-    }
-    return true;
-  }
-  void issue(const toml::node& node, std::string_view key, std::string message) {
-    issues_.push_back({file_, line_of(node), field(key), std::move(message)});
-  }
-
-  const toml::table& table_;
-  std::string prefix_;
-  const std::string& file_;
-  std::vector<ConfigIssue>& issues_;
-  std::set<std::string> known_;
-};
+using detail::line_of;
+using detail::TableReader;
 
 void read_filter(TableReader& r, est::BiasFilterConfig& f) {
   r.number("noise_density1", f.noise_density[0]);
@@ -216,6 +93,13 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     r.integer("system_id", c.link.system_id, 1, 255);
     r.integer("component_id", c.link.component_id, 1, 255);
   });
+  section("calibration", [&](TableReader& r) {
+    r.text("file", c.calibration.file);
+    r.boolean("allow_uncalibrated", c.calibration.allow_uncalibrated);
+    const std::filesystem::path named(c.calibration.file);
+    if (!c.calibration.file.empty() && named.is_relative())
+      c.calibration.file = (std::filesystem::path(file).parent_path() / named).lexically_normal().string();
+  });
   section("hardware", [&](TableReader& r) {
     r.text("i2c_bus", c.hardware.i2c_bus);
     r.text("gpio_chip", c.hardware.gpio_chip);
@@ -278,13 +162,9 @@ std::vector<ConfigIssue> validate_unit_config(const UnitConfig& c, const std::st
 
 ConfigLoad load_config_text(const std::string& text, const std::string& source_name) {
   ConfigLoad result;
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    result.issues.push_back({source_name, static_cast<int>(e.source().begin.line), "(syntax)", std::string(e.description())});
-    return result;
-  }
+  const std::optional<toml::table> parsed = detail::parse_document(text, source_name, result.issues);
+  if (!parsed) return result;
+  const toml::table& root = *parsed;
   UnitConfig config;
   std::map<std::string, int> lines;
   read_document(root, source_name, config, result.issues, lines);

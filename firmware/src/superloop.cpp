@@ -250,6 +250,7 @@ UnitHealth Superloop::health() const {
   const mav::ParserStats& rx = commands_.parser_stats();
   h.rx_bad_frames = static_cast<std::uint32_t>(rx.crc_errors + rx.length_errors + rx.incompatible_frames);
   h.rx_unknown_messages = static_cast<std::uint32_t>(rx.unknown_messages);
+  h.calibration_id = estimator_.config().calibration_id;
   return h;
 }
 

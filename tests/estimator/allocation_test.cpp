@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/counting_allocator.hpp"
+#include "driftless/estimator/calibration.hpp"
 #include "driftless/estimator/estimator.hpp"
 #include "synthetic_unit.hpp"
 
@@ -16,6 +17,17 @@ template <typename Scalar>
 void expect_no_allocation_per_step() {
   test::SyntheticUnit unit;
   unit.config = test::test_config();
+  // With a calibration loaded: the corrections and end-point rotations are on the step's path too.
+  Calibration calibration;
+  for (std::size_t i = 0; i < 2; ++i) {
+    calibration.sensors[i].gyro_g_sensitivity(0, 2) = 1.7e-4;
+    calibration.sensors[i].accel_scale_misalignment(1, 1) = 1.01;
+    EndpointCalibration ends;
+    for (std::size_t e = 0; e < 2; ++e)
+      ends.sensor_to_body[e] = sensor_to_body<double>(unit.config.geometry, static_cast<int>(i), ends.angle_rad[e] + 0.01);
+    calibration.endpoints[i] = ends;
+  }
+  apply_calibration(calibration, unit.config);
   const double dt = 1.0 / unit.config.sample_rate_hz;
   std::vector<DualImuSampleT<Scalar>> samples;
   for (long k = 0; k < 20000; ++k) {

@@ -67,8 +67,20 @@ TEST(EstimatorConfig, EachBadFieldIsNamed) {
   EXPECT_TRUE(names_field(validate(c), "geometry.mounting2"));
 
   c = EstimatorConfig{};
-  c.gyro_scale_inverse[0].setZero();
-  EXPECT_TRUE(names_field(validate(c), "calibration.gyro_scale_inverse1"));
+  c.sensor_calibration[0].gyro_scale_misalignment.setZero();
+  EXPECT_TRUE(names_field(validate(c), "calibration.sensor1.gyro_scale_misalignment"));
+
+  c = EstimatorConfig{};
+  c.sensor_calibration[1].gyro_g_sensitivity(2, 0) = 0.5;  // °/s per g mistaken for s
+  EXPECT_TRUE(names_field(validate(c), "calibration.sensor2.gyro_g_sensitivity_s"));
+
+  c = EstimatorConfig{};
+  c.geometry.endpoints[1] = EndpointCalibration{};
+  c.geometry.endpoints[1]->sensor_to_body[kPlusEnd] *= 1.01;
+  EXPECT_TRUE(names_field(validate(c), "calibration.servo2.plus_sensor_to_body"));
+  c.geometry.endpoints[1] = EndpointCalibration{};
+  c.geometry.endpoints[1]->angle_rad[kMinusEnd] = 0.3;
+  EXPECT_TRUE(names_field(validate(c), "calibration.servo2.minus_angle_rad"));
 }
 
 }  // namespace

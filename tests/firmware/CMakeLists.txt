@@ -1,5 +1,5 @@
 driftless_add_gtest(firmware_config_tests
-  SOURCES config_file_test.cpp
+  SOURCES config_file_test.cpp calibration_file_test.cpp
   LIBS driftless::unit_config
   LABELS firmware)
 target_compile_definitions(firmware_config_tests PRIVATE
@@ -12,7 +12,7 @@ driftless_add_gtest(firmware_loop_tests
 
 driftless_add_gtest(firmware_end_to_end_tests
   SOURCES end_to_end_test.cpp
-  LIBS driftless::mavlink driftless::csv
+  LIBS driftless::mavlink driftless::csv driftless::unit_config
   LABELS firmware)
 target_compile_definitions(firmware_end_to_end_tests PRIVATE DRIFTLESS_EXE="$<TARGET_FILE:driftless>")
 add_dependencies(firmware_end_to_end_tests driftless)

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "driftless/csv/csv_reader.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/parser.hpp"
 
@@ -95,7 +96,7 @@ TEST(FirmwareEndToEnd, TenSimulatedMinutesThroughAPtyDecodeCleanAndConverge) {
   // The ideal preset: the bias model is then the whole truth, so "within σ" is a fair test of the
   // method and the plumbing. Uncalibrated scale, misalignment and g-sensitivity (the datasheet
   // preset) bias the estimates beyond σ; that is the calibration issue's to remove.
-  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--scenario", "lab", "--preset", "ideal", "--duration", "600",
+  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--scenario", "lab", "--preset", "ideal", "--uncalibrated", "--duration", "600",
                                     "--seed", "21", "--serial", "pty", "--truth", truth, "--quiet"});
   ASSERT_EQ(d.exit_status, 0) << d.program_output;
   EXPECT_EQ(d.stats.crc_errors, 0u);
@@ -130,8 +131,39 @@ TEST(FirmwareEndToEnd, TenSimulatedMinutesThroughAPtyDecodeCleanAndConverge) {
 }
 
 TEST(FirmwareEndToEnd, RefusesAStreamTheBaudRateCannotCarry) {
-  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--duration", "1", "--serial", "pty", "--baud", "115200", "--quiet"});
+  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--uncalibrated", "--duration", "1", "--serial", "pty", "--baud", "115200", "--quiet"});
   EXPECT_EQ(d.exit_status, 2);
+}
+
+TEST(FirmwareEndToEnd, RefusesToStartWithoutACalibrationUnlessToldTo) {
+  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--duration", "1", "--serial", "pty", "--quiet"});
+  EXPECT_EQ(d.exit_status, 2);
+  EXPECT_EQ(d.program_output.find("serial: pty"), std::string::npos) << "started without a calibration";
+}
+
+TEST(FirmwareEndToEnd, StatusAndSummaryNameTheLoadedCalibration) {
+  fw::CalibrationFile file;
+  for (std::size_t i = 0; i < 2; ++i) {
+    file.calibration.sensors[i].accel_scale_misalignment(0, 0) = 1.01;
+    file.calibration.sensors[i].gyro_g_sensitivity(1, 2) = 1.5e-4;
+    file.calibration.endpoints[i] = est::EndpointCalibration{};
+    file.calibration.endpoints[i]->sensor_to_body[0] =
+        est::sensor_to_body<double>(est::Geometry{}, static_cast<int>(i), -1.5707963267948966);
+    file.calibration.endpoints[i]->sensor_to_body[1] =
+        est::sensor_to_body<double>(est::Geometry{}, static_cast<int>(i), 1.5707963267948966);
+  }
+  file.calibration.id = est::calibration_id(file.calibration);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("driftless_e2e_calibration_" + std::to_string(getpid()) + ".toml")).string();
+  std::string error;
+  ASSERT_TRUE(fw::write_calibration_file(path, file, error)) << error;
+  const Decoded d = run_and_decode({DRIFTLESS_EXE, "--calibration", path, "--duration", "5", "--serial", "pty", "--quiet"});
+  ASSERT_EQ(d.exit_status, 0) << d.program_output;
+  ASSERT_TRUE(d.last_status.has_value());
+  EXPECT_EQ(d.last_status->calibration_id, file.calibration.id);
+  EXPECT_NE(d.program_output.find("calibration " + fw::format_calibration_id(file.calibration.id)), std::string::npos)
+      << d.program_output;
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ file(MAKE_DIRECTORY ${WORK_DIR})
 set(fixture_args ${WORK_DIR})
 if(DEFINED FIRMWARE)
   # The firmware's own stream: a short simulated run recorded as a tlog.
-  execute_process(COMMAND ${FIRMWARE} --scenario lab --duration 20 --seed 4 --quiet --record ${WORK_DIR}/firmware.tlog
+  execute_process(COMMAND ${FIRMWARE} --scenario lab --uncalibrated --duration 20 --seed 4 --quiet --record ${WORK_DIR}/firmware.tlog
                   RESULT_VARIABLE firmware_result OUTPUT_QUIET)
   if(NOT firmware_result EQUAL 0)
     message(FATAL_ERROR "driftless --record failed (${firmware_result})")

@@ -6,7 +6,7 @@ driftless_add_gtest(tools_tests
     recv_test.cpp
     replay_test.cpp
     report_test.cpp
-  LIBS driftless::runfiles driftless::hal_posix
+  LIBS driftless::runfiles driftless::hal_posix driftless::unit_config
   LABELS tools)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GCC 12 reports a false -Wrestrict inside libstdc++ on "literal" + std::string chains, which the

@@ -2,6 +2,8 @@
 // and a synthetic stream built the same way), and bad CSV rows reported by line and column.
 #include <gtest/gtest.h>
 
+#include "driftless/estimator/geometry.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/mavlink/tlog.hpp"
 #include "driftless/runfiles/mavlink_rows.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
@@ -68,18 +70,56 @@ void expect_replay_matches_unit(const fs::path& out, const UnitMessages& unit) {
 #ifdef DRIFTLESS_FIRMWARE_EXE
 TEST(ToolsReplay, BitIdenticalToTheFirmwareOnItsOwnRecording) {
   const fs::path dir = scratch_dir();
-  ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --scenario lab --duration 60 --seed 3 --serial none --record " +
+  ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --scenario lab --uncalibrated --duration 60 --seed 3 --serial none --record " +
                          quoted(dir / "X.tlog"), dir), 0)
       << read_text(dir / "stderr.txt");
-  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "X.tlog") + " --out " + quoted(dir / "replay"), dir), 0)
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "X.tlog") + " --out " + quoted(dir / "replay"), dir), 0)
       << read_text(dir / "stderr.txt");
   const UnitMessages unit = read_messages(dir / "X.tlog");
   ASSERT_GT(unit.highres.size(), 11000u);
   expect_replay_matches_unit(dir / "replay", unit);
   // The raw.csv it writes replays to the same result again.
-  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "replay" / "raw.csv") + " --out " + quoted(dir / "again"), dir), 0)
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "replay" / "raw.csv") + " --out " + quoted(dir / "again"), dir), 0)
       << read_text(dir / "stderr.txt");
   expect_replay_matches_unit(dir / "again", unit);
+}
+
+// A calibration that matters: g-sensitivity and scale in every sensor, end points off nominal.
+fw::CalibrationFile test_calibration() {
+  fw::CalibrationFile file;
+  for (std::size_t i = 0; i < 2; ++i) {
+    file.calibration.sensors[i].accel_scale_misalignment(1, 1) = 1.02;
+    file.calibration.sensors[i].gyro_scale_misalignment(0, 1) = 0.01;
+    file.calibration.sensors[i].gyro_g_sensitivity(2, 0) = 1.7e-4;
+    est::EndpointCalibration ends;
+    for (std::size_t e = 0; e < 2; ++e)
+      ends.sensor_to_body[e] = est::sensor_to_body<double>(est::Geometry{}, static_cast<int>(i), ends.angle_rad[e] + 0.01);
+    file.calibration.endpoints[i] = ends;
+  }
+  file.calibration.id = est::calibration_id(file.calibration);
+  return file;
+}
+
+TEST(ToolsReplay, BitIdenticalToACalibratedFirmwareWithTheSameCalibration) {
+  const fs::path dir = scratch_dir();
+  std::string error;
+  ASSERT_TRUE(fw::write_calibration_file((dir / "cal.toml").string(), test_calibration(), error)) << error;
+  ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --scenario lab --calibration " + quoted(dir / "cal.toml") +
+                         " --duration 60 --seed 5 --serial none --record " + quoted(dir / "X.tlog"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  const UnitMessages unit = read_messages(dir / "X.tlog");
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --calibration " + quoted(dir / "cal.toml") + " " + quoted(dir / "X.tlog") + " --out " +
+                         quoted(dir / "replay"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  expect_replay_matches_unit(dir / "replay", unit);
+  // Without it the replay is not the unit's output: the calibration really is applied.
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "X.tlog") + " --out " + quoted(dir / "plain"), dir), 0);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("the unit ran with calibration"), std::string::npos) << read_text(dir / "stderr.txt");
+  const auto plain = run::read_corrected_file(dir / "plain" / "corrected.csv");
+  ASSERT_EQ(plain.size(), unit.highres.size());
+  EXPECT_NE(f(plain.back().accel_mps2[1]), unit.highres.back().yacc);
+  // Neither a calibration nor permission to run without one: refused.
+  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "X.tlog") + " --out " + quoted(dir / "none"), dir), 2);
 }
 #endif
 
@@ -91,7 +131,7 @@ TEST(ToolsReplay, BitIdenticalOnASyntheticUnitStream) {
     mav::TlogWriter writer(out);
     for (const auto& frame : s.frames) writer.write(1, frame.bytes);
   }
-  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "synthetic.tlog") + " --out " + quoted(dir / "replay"), dir), 0)
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "synthetic.tlog") + " --out " + quoted(dir / "replay"), dir), 0)
       << read_text(dir / "stderr.txt");
   expect_replay_matches_unit(dir / "replay", UnitMessages{s.highres, s.raw, s.bias});
 }
@@ -104,7 +144,7 @@ TEST(ToolsReplay, BiasEveryOverridesTheConfiguredRate) {
     mav::TlogWriter writer(out);
     for (const auto& frame : s.frames) writer.write(1, frame.bytes);
   }
-  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "s.tlog") + " --bias-every 7 --out " + quoted(dir / "r"), dir), 0);
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "s.tlog") + " --bias-every 7 --out " + quoted(dir / "r"), dir), 0);
   const auto bias = run::read_bias_file(dir / "r" / "bias.csv");
   ASSERT_EQ(bias.size(), 1000u / 7u);
   EXPECT_EQ(bias[0].t_s, static_cast<double>(s.raw[6].time_usec) / 1e6);
@@ -137,7 +177,7 @@ fs::path raw_csv_with_bad_cell(const fs::path& dir, std::size_t rows, std::size_
 TEST(ToolsReplay, BadCsvRowIsAnErrorNamingLineAndColumn) {
   const fs::path dir = scratch_dir();
   const fs::path input = raw_csv_with_bad_cell(dir, 300, 41);
-  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(input) + " --out " + quoted(dir / "r"), dir), 1);
+  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(input) + " --out " + quoted(dir / "r"), dir), 1);
   const std::string err = read_text(dir / "stderr.txt");
   EXPECT_NE(err.find("raw.csv:43: column 'g2_y' (field 11): not a number '0.0x1'"), std::string::npos) << err;
 }
@@ -145,7 +185,7 @@ TEST(ToolsReplay, BadCsvRowIsAnErrorNamingLineAndColumn) {
 TEST(ToolsReplay, SkipBadRowsSkipsAndCountsThem) {
   const fs::path dir = scratch_dir();
   const fs::path input = raw_csv_with_bad_cell(dir, 300, 41);
-  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(input) + " --skip-bad-rows --out " + quoted(dir / "r"), dir), 0)
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(input) + " --skip-bad-rows --out " + quoted(dir / "r"), dir), 0)
       << read_text(dir / "stderr.txt");
   EXPECT_NE(read_text(dir / "stderr.txt").find("skipped 1 bad rows"), std::string::npos);
   EXPECT_NE(read_text(dir / "stderr.txt").find("raw.csv:43"), std::string::npos);
@@ -155,7 +195,7 @@ TEST(ToolsReplay, SkipBadRowsSkipsAndCountsThem) {
 TEST(ToolsReplay, SettleTimeShorterThanTheTransitIsRefused) {
   const fs::path dir = scratch_dir();
   const fs::path input = raw_csv_with_bad_cell(dir, 50, 10);
-  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(input) + " --settle-s 0.1 --out " + quoted(dir / "r"), dir), 2);
+  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(input) + " --settle-s 0.1 --out " + quoted(dir / "r"), dir), 2);
   EXPECT_NE(read_text(dir / "stderr.txt").find("schedule.settle_s"), std::string::npos) << read_text(dir / "stderr.txt");
 }
 
@@ -168,7 +208,7 @@ TEST(ToolsReplay, LongerSettleTimeUpdatesTheFilterOnFewerSamples) {
     writer.close();
   }
   const auto updated = [&](const std::string& extra, const std::string& name) {
-    EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "raw.csv") + extra + " --out " + quoted(dir / name), dir), 0);
+    EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "raw.csv") + extra + " --out " + quoted(dir / name), dir), 0);
     std::size_t n = 0;
     for (const auto& r : run::read_corrected_file(dir / name / "corrected.csv")) n += (r.flags & 4u) != 0 ? 1 : 0;
     return n;

@@ -28,6 +28,7 @@ std::string json_vec(const Eigen::Vector3d& v) {
 std::string case_title(const CaseSummary& c) {
   std::string t = fmt::format("{} — {}", c.scenario, c.preset);
   if (c.variant != "none") t += fmt::format(" — {}", c.variant);
+  t += c.calibration == "fit" ? " — calibrated (driftless-calibrate fit)" : " — uncalibrated";
   return t;
 }
 
@@ -63,6 +64,31 @@ void bias_table(std::string& out, const CaseSummary& c) {
   }
 }
 
+// Uncalibrated against calibrated, side by side, where both were run.
+void calibration_table(std::string& out, std::span<const CaseSummary> cases) {
+  std::string rows;
+  for (const CaseSummary& fit : cases) {
+    if (fit.calibration != "fit") continue;
+    for (const CaseSummary& none : cases) {
+      if (none.calibration != "none" || none.scenario != fit.scenario || none.preset != fit.preset || none.variant != fit.variant)
+        continue;
+      const auto& u = none.methods[static_cast<std::size_t>(Method::ours)];
+      const auto& k = fit.methods[static_cast<std::size_t>(Method::ours)];
+      const auto& o = fit.methods[static_cast<std::size_t>(Method::oracle)];
+      rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", fit.scenario, fit.preset, num(u.gyro_dph.norm(), 2),
+                          num(k.gyro_dph.norm(), 2), num(o.gyro_dph.norm(), 2), num(u.gyro_dph.norm() / k.gyro_dph.norm(), 1),
+                          num(u.accel_mg.norm(), 3), num(k.accel_mg.norm(), 3), num(o.accel_mg.norm(), 3),
+                          num(u.accel_mg.norm() / k.accel_mg.norm(), 1));
+    }
+  }
+  if (rows.empty()) return;
+  out += "\n### What the calibration removes\n\nThe combined output's residual norm, the same units and noise, uncalibrated "
+         "and with the calibration driftless-calibrate fitted from a calibration-rig run of the same unit (other noise).\n\n"
+         "| scenario | preset | gyro °/h uncalibrated | gyro °/h calibrated | oracle | × better | accel mg uncalibrated | "
+         "accel mg calibrated | oracle | × better |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  out += rows;
+}
+
 }  // namespace
 
 std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> cases) {
@@ -71,9 +97,14 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
                      h.duration_scale, h.total_wall_s);
   out += "Residual = RMS over 100 s windows (from the convergence time to the end) and seeds of the window-mean error of the "
          "output against the true body rate / specific force, per axis. Bias error = the same for each sensor's bias "
-         "estimate against the true bias in S_i. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
+         "estimate against the bias that filter should hold in its own coordinates: the corrected noise-free measurement minus "
+         "the de-rotated true input, on samples where both sensors are settled (uncalibrated: the true bias plus what scale, "
+         "misalignment and end-point errors add at that end point; calibrated: the bias after the scale correction). "
+         "The oracle knows the true noise parameters, the true angle of every servo move and the unit's true calibration. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
          "honest). Time to < 10 °/h = the start of the first 100 s window (sliding in 10 s steps) after which every window's "
          "gyro residual norm stays below 10 °/h; for a scenario with a fault, measured up to the fault, and again from it.\n";
+  out += h.calibration_section;
+  calibration_table(out, cases);
   for (const CaseSummary& c : cases) {
     out += fmt::format("\n### {}\n\n{:.0f} s per run, seeds {}, converged after {:.0f} s; {} dual samples, {} pairing drops, "
                        "max sample-truth offset {:.3f} ms; gyro gated {} (recoveries {}), accel gated {} (recoveries {}).\n\n",
@@ -103,11 +134,11 @@ std::string json_report(const ReportHeader& h, std::span<const CaseSummary> case
                                 h.command, h.seeds, json_number(h.duration_scale));
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseSummary& c = cases[i];
-    out += fmt::format("    {{\"scenario\": \"{}\", \"preset\": \"{}\", \"variant\": \"{}\", \"duration_s\": {}, \"seeds\": {}, "
+    out += fmt::format("    {{\"scenario\": \"{}\", \"preset\": \"{}\", \"variant\": \"{}\", \"calibration\": \"{}\", \"duration_s\": {}, \"seeds\": {}, "
                        "\"converged_after_s\": {}, \"fault_at_s\": {}, \"pairs\": {}, \"pairing_drops\": {}, "
                        "\"i2c_bytes_per_sample\": {{\"imu1\": {}, \"imu2\": {}, \"pwm\": {}}}, "
                        "\"i2c_transactions_per_sample\": {{\"imu1\": {}, \"imu2\": {}, \"pwm\": {}}},\n      \"methods\": {{",
-                       c.scenario, c.preset, c.variant, json_number(c.duration_s), c.seeds.size(), json_number(c.converged_after_s),
+                       c.scenario, c.preset, c.variant, c.calibration, json_number(c.duration_s), c.seeds.size(), json_number(c.converged_after_s),
                        json_time(c.fault_at_s), c.pairs, c.pairing_drops, json_number(c.i2c_bytes_per_sample[0]),
                        json_number(c.i2c_bytes_per_sample[1]), json_number(c.i2c_bytes_per_sample[2]),
                        json_number(c.i2c_transactions_per_sample[0]), json_number(c.i2c_transactions_per_sample[1]),
@@ -173,7 +204,7 @@ std::filesystem::path write_allan_plot(std::span<const RunResult> runs, const st
   for (const bool gyro : {true, false}) {
     for (const RunResult& r : runs) {
       if (!r.spec.keep_allan_series) continue;
-      name = fmt::format("allan-{}-{}", r.spec.scenario.name, r.spec.preset);
+      name = fmt::format("allan-{}-{}{}", r.spec.scenario.name, r.spec.preset, r.spec.calibration_mode == "fit" ? "-calibrated" : "");
       for (std::size_t m = 0; m < kMethodCount; ++m) {
         const MethodTrace& t = r.methods[m];
         if (!t.present) continue;

@@ -15,12 +15,13 @@ struct ReportHeader {
   std::string seeds;
   double duration_scale = 1.0;
   double total_wall_s = 0.0;
+  std::string calibration_section;  // markdown: how the fitted calibrations compare with the truth
 };
 
 std::string markdown_report(const ReportHeader& header, std::span<const CaseSummary> cases);
 std::string json_report(const ReportHeader& header, std::span<const CaseSummary> cases);
 
-// Writes <dir>/allan-<scenario>-<preset>.{gp,png} from the runs that kept their fine series.
+// Writes <dir>/allan-<scenario>-<preset>[-calibrated].{gp,png} from the runs that kept their fine series.
 // Returns the PNG path, or an empty path with `error` set.
 std::filesystem::path write_allan_plot(std::span<const RunResult> runs, const std::filesystem::path& dir, std::string& error);
 

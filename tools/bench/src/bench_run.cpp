@@ -9,6 +9,8 @@
 
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_hal/calibration_truth.hpp"
+#include "calibration_runs.hpp"
 #include "oracle_config.hpp"
 
 namespace driftless::bench {
@@ -26,9 +28,45 @@ Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const E
 struct OracleItem {
   est::DualImuSample input;
   std::array<std::size_t, 2> event{};
-  Eigen::Vector3d omega_b, force_b;
-  std::array<Eigen::Vector3d, 2> gyro_bias, accel_bias;
+  sim::TruthSample truth;
 };
+
+// The bias a filter should hold, in its own (corrected) coordinates: the corrected noise-free
+// measurement minus the de-rotated true input. Uncalibrated it is the true bias plus what scale,
+// misalignment and end-point errors add at the current end point; with a perfect calibration it is
+// K·b (the filter's biases live after the scale correction).
+struct EffectiveBias {
+  std::array<Eigen::Vector3d, 2> gyro, accel;
+};
+
+EffectiveBias effective_bias(const est::EstimatorConfig& config, const sim::UnitCalibrationTruth& unit,
+                             const std::array<double, 2>& angle_rad, const sim::TruthSample& tr) {
+  EffectiveBias b;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const est::SensorCorrectionT<double> c = est::sensor_correction<double>(config.sensor_calibration[k]);
+    const sim::SensorCalibrationTruth& t = unit.sensor[k];
+    const Eigen::Vector3d accel = c.accel_inverse * (t.accel_scale_misalignment * tr.specific_force_s_mps2[k] + tr.accel_bias_mps2[k]);
+    const Eigen::Vector3d gyro = c.gyro_inverse * (t.gyro_scale_misalignment * tr.omega_s_radps[k] + tr.gyro_bias_radps[k]) -
+                                 c.gyro_g_compensation * accel;
+    const Eigen::Matrix3d to_body = est::sensor_to_body<double>(config.geometry, static_cast<int>(k), angle_rad[k]);
+    b.gyro[k] = gyro - to_body.transpose() * tr.omega_b_radps;
+    b.accel[k] = accel - to_body.transpose() * tr.specific_force_b_mps2;
+  }
+  return b;
+}
+
+// The oracle's calibration: the unit's true parameters, with the end points at the angles the
+// servos really settle at (the oracle de-rotates with the true angle of every move).
+est::Calibration true_calibration(const sim::UnitCalibrationTruth& unit) {
+  EndAngles settled{};
+  for (std::size_t k = 0; k < 2; ++k) settled[k] = unit.sensor[k].settled_angle_rad;
+  return truth_calibration(unit, settled, settled);
+}
+
+est::EstimatorConfig with_calibration(est::EstimatorConfig config, const est::Calibration& calibration) {
+  est::apply_calibration(calibration, config);
+  return config;
+}
 
 struct CommandEvent {
   double theta = 0.0;
@@ -38,8 +76,16 @@ struct CommandEvent {
 
 class Scorer final : public fw::SampleObserver {
  public:
-  Scorer(const RunSpec& spec, const fw::UnitConfig& config, RunResult& result)
-      : spec_(spec), config_(config), result_(result), oracle_(oracle_config(config.estimator, spec.scenario.unit.world)) {}
+  Scorer(const RunSpec& spec, const fw::UnitConfig& config, const sim::UnitCalibrationTruth& unit, RunResult& result)
+      : spec_(spec),
+        config_(config),
+        unit_(unit),
+        result_(result),
+        oracle_config_(with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit))),
+        oracle_(oracle_config_),
+        baseline_geometry_(config.estimator.geometry) {
+    baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
+  }
 
   void attach(const fw::Superloop& loop) { loop_ = &loop; }
   void on_truth(const sim::TruthSample& t) {
@@ -63,7 +109,10 @@ class Scorer final : public fw::SampleObserver {
       return;
     }
     score(Method::ours, t, out.gyro_radps, out.accel_mps2, tr.omega_b_radps, tr.specific_force_b_mps2);
-    score_bias(0, t, loop_->estimator(), tr.gyro_bias_radps, tr.accel_bias_mps2);
+    if (out.settled[0] && out.settled[1]) {
+      const EffectiveBias b = effective_bias(config_.estimator, unit_, {s.input.command_rad[0], s.input.command_rad[1]}, tr);
+      score_bias(0, t, loop_->estimator(), b.gyro.data(), b.accel.data());
+    }
     score_baselines(s, out, tr);
     queue_oracle(s, tr, boot_s);
     drain_oracle(false);
@@ -117,7 +166,7 @@ class Scorer final : public fw::SampleObserver {
   // No compensation and the turn-on calibration, from the same samples and the same choice of
   // sensors (a sensor in transit sees the servo rate, whatever the method).
   void score_baselines(const fw::StreamSample& s, const est::EstimatorOutput& out, const sim::TruthSample& tr) {
-    const est::Geometry& g = config_.estimator.geometry;
+    const est::Geometry& g = baseline_geometry_;
     std::array<bool, 2> used{(out.flags & est::output_flags::sensor1_used) != 0, (out.flags & est::output_flags::sensor2_used) != 0};
     if (!used[0] && !used[1]) used = {true, true};
     Eigen::Vector3d raw_g = Eigen::Vector3d::Zero(), raw_a = Eigen::Vector3d::Zero();
@@ -140,7 +189,7 @@ class Scorer final : public fw::SampleObserver {
 
   void score_single(const fw::StreamSample& s, const est::EstimatorOutput& out, const sim::TruthSample& tr) {
     calibrate(0, s.input.t_s, out.settled[0], s.input.gyro_radps[0], s.input.accel_mps2[0], tr);
-    const est::Geometry& g = config_.estimator.geometry;
+    const est::Geometry& g = baseline_geometry_;
     const double angle = s.input.command_rad[0];
     score(Method::single_imu, s.input.t_s, rotate(g, 0, angle, s.input.gyro_radps[0] - calibration_[0].gyro),
           rotate(g, 0, angle, s.input.accel_mps2[0] - calibration_[0].accel), tr.omega_b_radps, tr.specific_force_b_mps2);
@@ -177,11 +226,8 @@ class Scorer final : public fw::SampleObserver {
         last_command_[k] = s.input.command_rad[k];
       }
       item.event[k] = events_[k].size() - 1;
-      item.gyro_bias[k] = tr.gyro_bias_radps[k];
-      item.accel_bias[k] = tr.accel_bias_mps2[k];
     }
-    item.omega_b = tr.omega_b_radps;
-    item.force_b = tr.specific_force_b_mps2;
+    item.truth = tr;
     pending_.push_back(item);
   }
 
@@ -198,8 +244,12 @@ class Scorer final : public fw::SampleObserver {
         item.input.command_rad[k] = e.theta;
       }
       const est::EstimatorOutput& o = oracle_.step(item.input);
-      score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, item.omega_b, item.force_b);
-      score_bias(1, item.input.t_s, oracle_, item.gyro_bias.data(), item.accel_bias.data());
+      const sim::TruthSample& tr = item.truth;
+      score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, tr.omega_b_radps, tr.specific_force_b_mps2);
+      if (o.settled[0] && o.settled[1]) {
+        const EffectiveBias b = effective_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
+        score_bias(1, item.input.t_s, oracle_, b.gyro.data(), b.accel.data());
+      }
       pending_.pop_front();
     }
   }
@@ -213,9 +263,12 @@ class Scorer final : public fw::SampleObserver {
 
   const RunSpec& spec_;
   const fw::UnitConfig& config_;
+  const sim::UnitCalibrationTruth& unit_;
   RunResult& result_;
   const fw::Superloop* loop_ = nullptr;
+  est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
+  est::Geometry baseline_geometry_;
   std::deque<sim::TruthSample> truths_;
   std::array<std::vector<CommandEvent>, 2> events_;
   std::array<double, 2> last_command_{};
@@ -231,9 +284,13 @@ RunResult run_case(const RunSpec& spec) {
   RunResult result;
   result.spec = spec;
   if (!spec.scenario.unit.faults.empty()) result.fault_at_s = hal::to_seconds(spec.scenario.unit.faults.front().at);
-  const fw::UnitConfig config;
-  sim::SimUnit unit(spec.scenario.unit, spec.seed);
-  Scorer scorer(spec, config, result);
+  fw::UnitConfig config;
+  if (spec.calibration) est::apply_calibration(*spec.calibration, config.estimator);
+  sim::SimUnitConfig unit_config = spec.scenario.unit;
+  unit_config.unit_seed = spec.unit_seed;
+  sim::SimUnit unit(unit_config, spec.seed);
+  const sim::UnitCalibrationTruth unit_truth = unit.calibration_truth();
+  Scorer scorer(spec, config, unit_truth, result);
   unit.set_truth_sink([&scorer](const sim::TruthSample& t) { scorer.on_truth(t); });
   fw::Board board;
   board.i2c = &unit.i2c();

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "driftless/estimator/calibration.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 #include "error_bins.hpp"
 
@@ -25,7 +26,12 @@ struct RunSpec {
   sim::Scenario scenario;  // already scaled and varied
   std::string preset;
   std::string variant = "none";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;       // the run: noise, in-run bias walks, servo repeatability
+  std::uint64_t unit_seed = 1;  // the unit's fixed errors (the same unit is calibrated and run)
+  // "none": the firmware runs uncalibrated; "fit": with `calibration`, fitted from a calibration
+  // rig run of the same unit. The oracle always knows the unit's true calibration.
+  std::string calibration_mode = "none";
+  std::optional<est::Calibration> calibration;
   double duration_s = 600.0;
   double converged_after_s = 300.0;  // NEES and residuals count only from here
   bool single_imu = false;           // rotation stopped right after start; scores only the single-IMU method

@@ -38,6 +38,7 @@ CaseSummary summarize(std::span<const RunResult> runs) {
   c.scenario = first.scenario.name;
   c.preset = first.preset;
   c.variant = first.variant;
+  c.calibration = first.calibration_mode;
   c.duration_s = first.duration_s;
   c.converged_after_s = first.converged_after_s;
   c.fault_at_s = runs.front().fault_at_s;

@@ -39,7 +39,7 @@ struct BiasSummary {
 };
 
 struct CaseSummary {
-  std::string scenario, preset, variant;
+  std::string scenario, preset, variant, calibration;
   std::vector<std::uint64_t> seeds;
   double duration_s = 0.0;
   double converged_after_s = 0.0;

@@ -12,6 +12,7 @@
 
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/estimator/estimator_config.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/config_file.hpp"
 #include "replay_inputs.hpp"
 #include "replay_run.hpp"
@@ -28,6 +29,8 @@ constexpr int kExitBadOutput = 3;
 struct Settings {
   std::string input;
   std::string config_file;
+  std::string calibration_file;
+  bool uncalibrated = false;
   std::optional<double> settle_s;
   std::optional<int> bias_every;
   std::string out_dir = "replay";
@@ -65,6 +68,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--config", s.config_file, "the unit's configuration file (the one the firmware used)");
+  app.add_option("--calibration", s.calibration_file, "the calibration file the firmware ran with (overrides [calibration] file)");
+  app.add_flag("--uncalibrated", s.uncalibrated, "replay without a calibration, as a firmware run with --uncalibrated");
   app.add_option("--settle-s", s.settle_s,
                  "override schedule.settle_s: a sensor counts as settled once its command is unchanged this long");
   app.add_option("--bias-every", s.bias_every, "write a bias row every N samples (default: the firmware's rate)")
@@ -74,14 +79,18 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-bad-rows", s.skip_bad_rows, "CSV input: skip and count bad rows instead of stopping at the first");
   app.footer(
       "Examples:\n"
-      "  driftless-replay run1/stream.tlog --config unit.toml --out run1-replay\n"
-      "  driftless-replay run1/raw.csv --settle-s 1.5 --out settle-1.5\n"
+      "  driftless-replay run1/stream.tlog --config unit.toml --calibration cal.toml --out run1-replay\n"
+      "  driftless-replay run1/raw.csv --uncalibrated --settle-s 1.5 --out settle-1.5\n"
       "raw.csv columns: t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2\n"
       "(rad, rad/s, m/s^2 in each sensor's frame, degC).");
   CLI11_PARSE(app, argc, argv);
 
   std::optional<fw::UnitConfig> config = load_config(s);
   if (!config) return kExitBadUsage;
+  const fw::CalibrationChoice calibration = fw::choose_calibration(*config, s.calibration_file, s.uncalibrated);
+  for (const std::string& e : calibration.errors) std::fprintf(stderr, "driftless-replay: %s\n", e.c_str());
+  if (!calibration.ok) return kExitBadUsage;
+  std::printf("driftless-replay: %s\n", calibration.description.c_str());
   if (s.settle_s) {
     config->estimator.schedule.settle_s = *s.settle_s;
     bool bad = false;
@@ -126,6 +135,14 @@ int main(int argc, char** argv) {
   }
 
   for (const auto& w : report.warnings) std::fprintf(stderr, "driftless-replay: warning: %s\n", w.c_str());
+  if (report.unit_calibration_id && *report.unit_calibration_id != config->estimator.calibration_id) {
+    // A deliberate comparison is a legitimate use, so this warns rather than stops.
+    std::fprintf(stderr,
+                 "driftless-replay: warning: the unit ran with calibration %s, this replay with %s: the output is not "
+                 "the unit's (pass the calibration file it ran with for a bit-identical replay)\n",
+                 *report.unit_calibration_id == 0 ? "none" : fw::format_calibration_id(*report.unit_calibration_id).c_str(),
+                 config->estimator.calibration_id == 0 ? "none" : fw::format_calibration_id(config->estimator.calibration_id).c_str());
+  }
   if (report.skipped.count > 0) {
     std::fprintf(stderr, "driftless-replay: skipped %zu bad rows (--skip-bad-rows):\n", report.skipped.count);
     for (const auto& m : report.skipped.first_messages) std::fprintf(stderr, "  %s\n", m.c_str());

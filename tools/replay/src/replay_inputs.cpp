@@ -28,6 +28,7 @@ InputReport read_recording_samples(const std::filesystem::path& path, const Samp
   InputReport report;
   std::optional<std::uint32_t> last_seq;
   const run::RecordingRead read = run::read_recording(path, [&](const mav::Frame& frame, std::uint64_t) {
+    if (const auto status = mav::decode<mav::msg::DriftlessStatus>(frame)) report.unit_calibration_id = status->calibration_id;
     const auto m = mav::decode<mav::msg::DriftlessRawSample>(frame);
     if (!m) return;
     const run::RawRow row = run::raw_row(*m);

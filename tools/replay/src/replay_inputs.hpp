@@ -26,6 +26,7 @@ struct InputReport {
   std::optional<double> first_gap_t_s;      // where the replay stops being identical to the unit
   run::SkippedRows skipped;                 // csv with --skip-bad-rows
   std::vector<std::string> warnings;
+  std::optional<std::uint32_t> unit_calibration_id;  // recording: DRIFTLESS_STATUS.calibration_id (last seen)
 };
 
 // Throws csv::CsvError (csv input, naming file, line and column) or std::runtime_error.

@@ -1,6 +1,7 @@
 #pragma once
-// One DriftLess estimator step per dual-IMU sample: de-rotate both sensors with their commanded
-// angles, difference them, predict both bias filters every sample and update them only while
+// One DriftLess estimator step per dual-IMU sample: correct each sensor with its calibration
+// (scale, misalignment, g-sensitivity), de-rotate both with their commanded angles (or the
+// calibrated end-point rotations), difference them, predict both bias filters every sample and update them only while
 // both sensors are settled, then combine the corrected signals. No heap, no I/O.
 #include <array>
 #include <cstdint>
@@ -68,8 +69,13 @@ class Estimator {
  private:
   EstimatorConfig config_;
   double nominal_dt_s_;
-  std::array<Mat3T<Scalar>, kSensorCount> gyro_scale_inverse_;
-  std::array<Mat3T<Scalar>, kSensorCount> accel_scale_inverse_;
+  struct CorrectedSensor {
+    Vec3T<Scalar> gyro;
+    Vec3T<Scalar> accel;
+  };
+  CorrectedSensor correct(std::size_t sensor, const Sample& sample) const;
+
+  std::array<SensorCorrectionT<Scalar>, kSensorCount> correction_;
   SettleTracker settle_;
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;

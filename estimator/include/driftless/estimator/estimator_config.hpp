@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "driftless/estimator/bias_filter.hpp"
+#include "driftless/estimator/calibration.hpp"
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/estimator/schedule.hpp"
 
@@ -22,11 +23,14 @@ struct EstimatorConfig {
                          .gate_chi2 = 16.27,
                          .max_consecutive_rejections = 200,
                          .recovery_sigma = 0.05};
-  // Scale/misalignment inverses C_i⁻¹ per sensor, applied before de-rotation (identity until
-  // a calibration is loaded).
-  std::array<Eigen::Matrix3d, kSensorCount> gyro_scale_inverse{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
-  std::array<Eigen::Matrix3d, kSensorCount> accel_scale_inverse{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  // Scale/misalignment and g-sensitivity per sensor, applied before de-rotation (nominal until a
+  // calibration is loaded; its end-point rotations live in `geometry`).
+  std::array<SensorCalibration, kSensorCount> sensor_calibration{};
+  std::uint32_t calibration_id = 0;  // 0: uncalibrated
 };
+
+// Loads a calibration into a configuration: per-sensor corrections, end-point rotations, id.
+void apply_calibration(const Calibration& calibration, EstimatorConfig& config);
 
 struct ConfigError {
   std::string field;

@@ -1,16 +1,32 @@
 #pragma once
 // The unit's geometry: servo i turns sensor frame S_i about a fixed unit axis u_i (in body
 // frame B) by angle θ_i, right-hand rule. R_i(θ) = Rot(u_i, θ) · M_i maps S_i coordinates to B;
-// M_i is the mounting rotation at θ = 0.
+// M_i is the mounting rotation at θ = 0. A calibration replaces the nominal R_i at the two ends of
+// the travel by the rotations measured there (see calibration.hpp).
 #include <array>
+#include <optional>
 
 #include "driftless/estimator/types.hpp"
 
 namespace driftless::est {
 
+// Index 0: the end at −amplitude; 1: the end at +amplitude.
+inline constexpr int kMinusEnd = 0;
+inline constexpr int kPlusEnd = 1;
+
+// The sensor-to-body rotation a servo really reaches at each end of its travel.
+struct EndpointCalibration {
+  // The de-rotation angle in use while the end point was measured (the applied pulse's angle).
+  // At another angle the measured rotation is turned about the nominal axis by the difference,
+  // so a change of pulse resolution is still followed.
+  std::array<double, 2> angle_rad{-1.5707963267948966, 1.5707963267948966};
+  std::array<Eigen::Matrix3d, 2> sensor_to_body{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+};
+
 struct Geometry {
   std::array<Eigen::Vector3d, kSensorCount> axis{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
   std::array<Eigen::Matrix3d, kSensorCount> mounting{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  std::array<std::optional<EndpointCalibration>, kSensorCount> endpoints{};  // empty: nominal
 };
 
 // Rot(u, θ) · M for a unit axis u: Rodrigues' formula written out, so float and double builds
@@ -18,6 +34,7 @@ struct Geometry {
 template <typename Scalar>
 Mat3T<Scalar> rotation_about(const Vec3T<Scalar>& unit_axis, Scalar angle_rad);
 
+// R_i(θ): nominal, or with calibrated end points Rot(u_i, θ − θ_e)·R_e for the end e on θ's side.
 template <typename Scalar>
 Mat3T<Scalar> sensor_to_body(const Geometry& geometry, int sensor, Scalar angle_rad);
 

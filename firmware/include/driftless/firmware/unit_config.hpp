@@ -55,8 +55,17 @@ struct HardwareSettings {
   int i2c_speed_hz = 400000;
 };
 
+// Which calibration file (driftless-calibrate) the unit loads at start. A named file that is
+// missing or invalid stops the start; with no file named the unit runs uncalibrated only when
+// the configuration says so, because uncalibrated MPU6050s leave hundreds of °/h.
+struct CalibrationSettings {
+  std::string file;  // relative paths are relative to the configuration file
+  bool allow_uncalibrated = false;
+};
+
 struct UnitConfig {
   est::EstimatorConfig estimator;
+  CalibrationSettings calibration;
   ImuSettings imu;
   ServoSettings servo;
   LinkSettings link;

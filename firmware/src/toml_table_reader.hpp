@@ -1,0 +1,177 @@
+#pragma once
+// Reads the keys of one TOML table into typed fields and records an issue (file, line, field) for
+// every key of the wrong type and every key it does not know. Shared by the unit configuration
+// and the calibration file, so both report problems the same way.
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "driftless/firmware/config_file.hpp"
+
+namespace driftless::fw::detail {
+
+inline int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+// Integers count as numbers too: "dwell_s = 10" must not be an error.
+inline std::optional<double> number_of(const toml::node* node) {
+  if (node == nullptr || !(node->is_floating_point() || node->is_integer())) return std::nullopt;
+  return node->value<double>();
+}
+
+// Reads the keys of one table into typed fields, recording an issue for every key that is of the
+// wrong type or out of place, and for every key it does not know.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string prefix, const std::string& file, std::vector<ConfigIssue>& issues)
+      : table_(table), prefix_(std::move(prefix)), file_(file), issues_(issues) {}
+
+  ~TableReader() {
+    for (auto&& [key, node] : table_) {
+      if (known_.count(std::string(key.str())) == 0)
+        issues_.push_back({file_, line_of(node), field(key.str()), "unknown key (misspelt, or from a newer version?)"});
+    }
+  }
+  TableReader(const TableReader&) = delete;
+  TableReader& operator=(const TableReader&) = delete;
+
+  std::string field(std::string_view key) const { return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key); }
+
+  void number(std::string_view key, double& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    if (auto v = number_of(node)) {
+      out = *v;
+    } else {
+      issue(*node, key, "must be a number");
+    }
+  }
+
+  template <typename Int>
+  void integer(std::string_view key, Int& out, long long min, long long max) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const auto v = node->value_exact<std::int64_t>();
+    if (!v) {
+      issue(*node, key, "must be a whole number");
+    } else if (*v < min || *v > max) {
+      issue(*node, key, fmt::format("must be between {} and {} (is {})", min, max, *v));
+    } else {
+      out = static_cast<Int>(*v);
+    }
+  }
+
+  void boolean(std::string_view key, bool& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    if (auto v = node->value_exact<bool>()) {
+      out = *v;
+    } else {
+      issue(*node, key, "must be true or false");
+    }
+  }
+
+  void text(std::string_view key, std::string& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    if (auto v = node->value_exact<std::string>()) {
+      out = *v;
+    } else {
+      issue(*node, key, "must be a string");
+    }
+  }
+
+  void vector3(std::string_view key, Eigen::Vector3d& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const toml::array* a = node->as_array();
+    if (a == nullptr || a->size() != 3 || !read_numbers(*a, out.data(), 3)) issue(*node, key, "must be an array of three numbers");
+  }
+
+  void matrix3(std::string_view key, Eigen::Matrix3d& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const toml::array* rows = node->as_array();
+    bool ok = rows != nullptr && rows->size() == 3;
+    for (std::size_t r = 0; ok && r < 3; ++r) {
+      const toml::node* row_node = rows->get(r);
+      const toml::array* row = row_node != nullptr ? row_node->as_array() : nullptr;
+      Eigen::Vector3d v;
+      ok = row != nullptr && row->size() == 3 && read_numbers(*row, v.data(), 3);
+      if (ok) out.row(static_cast<Eigen::Index>(r)) = v.transpose();
+    }
+    if (!ok) issue(*node, key, "must be three rows of three numbers, e.g. [[1,0,0],[0,1,0],[0,0,1]]");
+  }
+
+  void strings(std::string_view key, std::vector<std::string>& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const toml::array* a = node->as_array();
+    std::vector<std::string> values;
+    bool ok = a != nullptr;
+    for (std::size_t i = 0; ok && i < a->size(); ++i) {
+      const auto v = a->get(i)->value_exact<std::string>();
+      ok = v.has_value();
+      if (ok) values.push_back(*v);
+    }
+    if (ok) {
+      out = std::move(values);
+    } else {
+      issue(*node, key, "must be an array of strings");
+    }
+  }
+
+  const toml::table* subtable(std::string_view key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return nullptr;
+    if (const toml::table* t = node->as_table()) return t;
+    issue(*node, key, "must be a table");
+    return nullptr;
+  }
+
+  int line(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    return node != nullptr ? line_of(*node) : 0;
+  }
+
+ private:
+  const toml::node* find(std::string_view key) {
+    known_.insert(std::string(key));
+    return table_.get(key);
+  }
+  static bool read_numbers(const toml::array& a, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto v = number_of(a.get(i));
+      if (!v) return false;
+      out[i] = *v;
+    }
+    return true;
+  }
+  void issue(const toml::node& node, std::string_view key, std::string message) {
+    issues_.push_back({file_, line_of(node), field(key), std::move(message)});
+  }
+
+  const toml::table& table_;
+  std::string prefix_;
+  const std::string& file_;
+  std::vector<ConfigIssue>& issues_;
+  std::set<std::string> known_;
+};
+
+// The parsed document, or nullopt with the syntax error (file, line) recorded.
+inline std::optional<toml::table> parse_document(const std::string& text, const std::string& source_name,
+                                                 std::vector<ConfigIssue>& issues) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    issues.push_back({source_name, static_cast<int>(e.source().begin.line), "(syntax)", std::string(e.description())});
+    return std::nullopt;
+  }
+}
+
+}  // namespace driftless::fw::detail

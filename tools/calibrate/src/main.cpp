@@ -1,0 +1,125 @@
+// driftless-calibrate: fit the unit's calibration (scale/misalignment of both triads, gyro
+// g-sensitivity, the servos' real end-point rotations) from recordings of the calibration
+// procedure in docs/calibration.md, and write the calibration file the firmware and replay load.
+// Exit status: 0 success, 1 bad input or a recording that does not follow the procedure,
+// 2 bad command line, 3 output could not be written.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "driftless/calibrate/calibration_fit.hpp"
+#include "driftless/calibrate/procedure_data.hpp"
+#include "driftless/calibrate/recording.hpp"
+#include "driftless/csv/csv_error.hpp"
+#include "driftless/firmware/calibration_file.hpp"
+#include "driftless/firmware/config_file.hpp"
+
+namespace {
+
+using namespace driftless;
+
+constexpr int kExitBadInput = 1;
+constexpr int kExitBadUsage = 2;
+constexpr int kExitBadOutput = 3;
+
+struct Settings {
+  std::vector<std::string> recordings;
+  std::string out = "calibration.toml";
+  std::string config_file;
+  cal::ProcedureSettings procedure;
+};
+
+std::optional<fw::UnitConfig> load_config(const std::string& path) {
+  fw::ConfigLoad load;
+  if (path.empty()) {
+    load.config = fw::UnitConfig{};
+    load.issues = fw::validate_unit_config(*load.config, "built-in defaults");
+  } else {
+    load = fw::load_config_file(path);
+  }
+  for (const auto& issue : load.issues) std::fprintf(stderr, "driftless-calibrate: %s\n", fw::format_issue(issue).c_str());
+  if (!load.issues.empty() || !load.config) return std::nullopt;
+  return load.config;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fit the unit's calibration from recordings of the calibration procedure (docs/calibration.md)."};
+  Settings s;
+  double latitude_deg = 0.0;
+  app.add_option("RECORDING", s.recordings,
+                 "tlogs written by `driftless --record`, or raw.csv files; several are fitted together "
+                 "(each its own power-on, e.g. one per orientation)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", s.out, "the calibration file to write")->capture_default_str();
+  app.add_option("--config", s.config_file,
+                 "the unit's configuration file (servo schedule, geometry, noise densities); default: built-in");
+  app.add_option("--latitude-deg", latitude_deg,
+                 "geodetic latitude of the table, degrees: sets the Earth rate the gyros see at rest and the "
+                 "normal gravity the accelerometers see; both are references of the fit")
+      ->required()
+      ->check(CLI::Range(-90.0, 90.0));
+  app.add_option("--table-rate-dps", s.procedure.table_rate_dps, "the table's constant swing rate, °/s")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 200.0));
+  app.footer(
+      "Example:\n"
+      "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog --quiet\n"
+      "  driftless-calibrate cal.tlog --latitude-deg 52.0 --out calibration.toml\n"
+      "The recording must follow the procedure: six orientations (+z, -z, +x, -x, +y, -y up), each at rest\n"
+      "with the servo schedule running, then swung about the vertical at --table-rate-dps.");
+  CLI11_PARSE(app, argc, argv);
+  s.procedure.latitude_deg = latitude_deg;
+
+  const std::optional<fw::UnitConfig> config = load_config(s.config_file);
+  if (!config) return kExitBadUsage;
+
+  std::vector<cal::Recording> recordings;
+  try {
+    for (const std::string& path : s.recordings) {
+      recordings.push_back(cal::read_calibration_recording(path));
+      for (const std::string& w : recordings.back().warnings) std::fprintf(stderr, "driftless-calibrate: warning: %s\n", w.c_str());
+    }
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "driftless-calibrate: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  cal::CalibrationFit fit;
+  try {
+    const cal::ProcedureData data = cal::extract_procedure(recordings, config->estimator, s.procedure);
+    fit = cal::fit_calibration(data, config->estimator, s.procedure);
+  } catch (const cal::ProcedureError& e) {
+    std::fprintf(stderr, "driftless-calibrate: the recording does not follow the procedure: %s\nnothing written\n", e.what());
+    return kExitBadInput;
+  }
+  fit.file.created_utc = utc_now();
+  fit.file.tool = std::string("driftless-calibrate ") + DRIFTLESS_CALIBRATE_VERSION;
+  fit.file.recordings = s.recordings;
+
+  std::fputs(cal::format_fit_summary(fit).c_str(), stdout);
+  std::string error;
+  if (!fw::write_calibration_file(s.out, fit.file, error)) {
+    std::fprintf(stderr, "driftless-calibrate: %s\n", error.c_str());
+    return kExitBadOutput;
+  }
+  std::printf("wrote %s\n", s.out.c_str());
+  return 0;
+}
