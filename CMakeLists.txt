@@ -33,3 +33,5 @@ if(DRIFTLESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(Packaging)

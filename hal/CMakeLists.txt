@@ -10,3 +10,23 @@ add_library(driftless_hal_posix STATIC src/posix/serial_port.cpp src/posix/monot
 add_library(driftless::hal_posix ALIAS driftless_hal_posix)
 target_link_libraries(driftless_hal_posix PUBLIC driftless::hal)
 driftless_target_options(driftless_hal_posix)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBGPIOD REQUIRED IMPORTED_TARGET libgpiod>=1.6)
+pkg_check_modules(HIDAPI_HIDRAW REQUIRED IMPORTED_TARGET hidapi-hidraw)
+
+# Linux boards: i2c-dev (I2C_RDWR or SMBus block), libgpiod edge events, sysfs PWM.
+add_library(driftless_hal_linux STATIC
+  src/linux/i2c_dev_bus.cpp src/linux/i2c_adapter_lookup.cpp
+  src/linux/gpiod_v1.cpp src/linux/gpio_timestamps.cpp
+  src/linux/sysfs_pwm.cpp)
+add_library(driftless::hal_linux ALIAS driftless_hal_linux)
+target_link_libraries(driftless_hal_linux PUBLIC driftless::hal PRIVATE PkgConfig::LIBGPIOD)
+driftless_target_options(driftless_hal_linux)
+
+# Laptops: an MCP2221A USB-HID I2C bridge through hidapi (hidraw backend).
+add_library(driftless_hal_mcp2221 STATIC
+  src/mcp2221/mcp2221_protocol.cpp src/mcp2221/mcp2221_bus.cpp src/mcp2221/mcp2221_hidapi.cpp)
+add_library(driftless::hal_mcp2221 ALIAS driftless_hal_mcp2221)
+target_link_libraries(driftless_hal_mcp2221 PUBLIC driftless::hal PRIVATE PkgConfig::HIDAPI_HIDRAW)
+driftless_target_options(driftless_hal_mcp2221)

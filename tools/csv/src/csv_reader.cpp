@@ -181,7 +181,9 @@ NumericColumns read_numeric_columns(const std::filesystem::path& path, const std
   for (const auto& name : names) indices.push_back(reader.require_column(name));
 
   NumericColumns table;
-  table.names = names;
+  // Constructed, not copy-assigned: GCC 12 for aarch64 reports a false -Wnull-dereference
+  // inside libstdc++ when a vector<string> is copy-assigned into an empty one.
+  table.names = std::vector<std::string>(names);
   table.values.resize(names.size());
   // Reserve from the file size so a long recording is not copied on every doubling.
   std::error_code ec;

@@ -51,8 +51,8 @@ MessageLayout layout_message(const MessageDef& message) {
   std::stable_sort(base.begin(), base.end(),
                    [](const WireField& a, const WireField& b) { return a.element_size > b.element_size; });
 
-  MessageLayout layout{&message, {}, base.size(), 0, 0, 0};
-  layout.wire_order = base;
+  // Initialised from `base`, not assigned: see the GCC 12 aarch64 -Wnull-dereference note in csv_reader.cpp.
+  MessageLayout layout{&message, base, base.size(), 0, 0, 0};
   layout.wire_order.insert(layout.wire_order.end(), extensions.begin(), extensions.end());
   std::size_t offset = 0;
   for (std::size_t i = 0; i < layout.wire_order.size(); ++i) {
