@@ -31,6 +31,13 @@ void Estimator<Scalar>::reset() {
 }
 
 template <typename Scalar>
+void Estimator<Scalar>::observe_temperature(int sensor, const Sample& sample) {
+  const Scalar temp_c = sample.temp_c[static_cast<std::size_t>(sensor)];
+  gyro_.observe_temperature(sensor, temp_c);
+  accel_.observe_temperature(sensor, temp_c);
+}
+
+template <typename Scalar>
 void Estimator<Scalar>::advance_time(double t_s) {
   out_.t_s = t_s;
   out_.flags = 0;
@@ -57,6 +64,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step_single(int sen
   const auto k = static_cast<std::size_t>(sensor);
   std::array<double, kSensorCount> commands{static_cast<double>(sample.command_rad[0]), static_cast<double>(sample.command_rad[1])};
   out_.settled = settle_.update(sample.t_s, commands);
+  observe_temperature(sensor, sample);
   const Mat3T<Scalar> to_body = sensor_to_body<Scalar>(config_.geometry, sensor, sample.command_rad[k]);
   const CorrectedSensor corrected = correct(k, sample);
   out_.sensor_gyro_radps[k].noalias() = to_body * (corrected.gyro - gyro_.bias(sensor));
@@ -80,6 +88,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
   std::array<Vec3T<Scalar>, kSensorCount> accel_b;
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
+    observe_temperature(i, sample);
     to_body[k] = sensor_to_body<Scalar>(config_.geometry, i, sample.command_rad[k]);
     const CorrectedSensor corrected = correct(k, sample);
     gyro_b[k].noalias() = to_body[k] * corrected.gyro;

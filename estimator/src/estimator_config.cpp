@@ -27,6 +27,10 @@ void check_filter(const BiasFilterConfig& f, const std::string& prefix, std::vec
     errors.push_back({prefix + ".max_consecutive_rejections", "must be at least 1"});
   if (!(std::isfinite(f.recovery_sigma) && f.recovery_sigma >= 0.0))
     errors.push_back({prefix + ".recovery_sigma", "must be zero or positive"});
+  if (!(std::isfinite(f.temperature_coefficient_sigma) && f.temperature_coefficient_sigma >= 0.0))
+    errors.push_back({prefix + ".temperature_coefficient_sigma", "must be zero (off) or positive (units/°C)"});
+  if (!(std::isfinite(f.temperature_coefficient_walk) && f.temperature_coefficient_walk >= 0.0))
+    errors.push_back({prefix + ".temperature_coefficient_walk", "must be zero or positive (units/°C/√s)"});
 }
 
 bool is_rotation(const Eigen::Matrix3d& m) {

@@ -30,6 +30,8 @@ void read_filter(TableReader& r, est::BiasFilterConfig& f) {
   r.number("gate_chi2", f.gate_chi2);
   r.integer("max_consecutive_rejections", f.max_consecutive_rejections, 1, 1'000'000);
   r.number("recovery_sigma", f.recovery_sigma);
+  r.number("temperature_coefficient_sigma", f.temperature_coefficient_sigma);
+  r.number("temperature_coefficient_walk", f.temperature_coefficient_walk);
 }
 
 void read_document(const toml::table& root, const std::string& file, UnitConfig& c, std::vector<ConfigIssue>& issues,

@@ -219,6 +219,7 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
     s.input.gyro_radps[i] = as_transmitted(m.gyro_radps);
     s.input.accel_mps2[i] = as_transmitted(m.accel_mps2);
     s.temp_c[i] = static_cast<float>(m.temp_c);
+    s.input.temp_c[i] = as_transmitted(m.temp_c);
     flags |= i == 0 ? sample_flags::gyro1_fresh | sample_flags::accel1_fresh : sample_flags::gyro2_fresh | sample_flags::accel2_fresh;
     if (m.temp_valid) flags |= i == 0 ? sample_flags::temp1_fresh : sample_flags::temp2_fresh;
     const drv::Mpu6050Scales& sc = imu_[i]->scales();

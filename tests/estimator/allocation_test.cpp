@@ -13,10 +13,16 @@
 namespace driftless::est {
 namespace {
 
+// `temperature_coefficient_sigma` < 0 keeps the configuration's default.
 template <typename Scalar>
-void expect_no_allocation_per_step() {
+void expect_no_allocation_per_step(double temperature_coefficient_sigma = -1.0) {
   test::SyntheticUnit unit;
   unit.config = test::test_config();
+  if (temperature_coefficient_sigma >= 0.0) {
+    unit.config.gyro.temperature_coefficient_sigma = temperature_coefficient_sigma;
+    unit.config.accel.temperature_coefficient_sigma = temperature_coefficient_sigma;
+    unit.temp_rate_cps = {0.02, 0.01};
+  }
   // With a calibration loaded: the corrections and end-point rotations are on the step's path too.
   Calibration calibration;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -54,6 +60,14 @@ TEST(EstimatorAllocation, CountingWorks) {
 
 TEST(EstimatorAllocation, DoubleStepAllocatesNothing) { expect_no_allocation_per_step<double>(); }
 TEST(EstimatorAllocation, FloatStepAllocatesNothing) { expect_no_allocation_per_step<float>(); }
+TEST(EstimatorAllocation, TemperatureStatesAllocateNothing) {
+  expect_no_allocation_per_step<double>(1e-3);
+  expect_no_allocation_per_step<float>(1e-3);
+}
+TEST(EstimatorAllocation, WithoutTemperatureStatesAllocatesNothing) {
+  expect_no_allocation_per_step<double>(0.0);
+  expect_no_allocation_per_step<float>(0.0);
+}
 
 }  // namespace
 }  // namespace driftless::est

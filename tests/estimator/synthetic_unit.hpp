@@ -19,6 +19,12 @@ struct SyntheticUnit {
   // True rate random walk of the biases (per sensor, same for all axes), units/s/√Hz.
   double gyro_bias_walk = 0.0;
   double accel_bias_walk = 0.0;
+  // Die temperature T_i(t) = temp_start_c + temp_rate_cps·t; the biases above hold at the start
+  // temperature and move by the coefficients times T_i(t) − temp_start_c.
+  std::array<double, 2> temp_start_c{25.0, 25.0};
+  std::array<double, 2> temp_rate_cps{0.0, 0.0};
+  std::array<Eigen::Vector3d, 2> gyro_temp_coeff{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> accel_temp_coeff{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::mt19937_64 rng{12345};
   std::normal_distribution<double> normal{0.0, 1.0};
 
@@ -37,6 +43,14 @@ struct SyntheticUnit {
     return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)) * (k * std::sqrt(dt));
   }
 
+  double temperature(std::size_t sensor, double t) const { return temp_start_c[sensor] + temp_rate_cps[sensor] * t; }
+  Eigen::Vector3d gyro_bias_at(std::size_t sensor, double t) const {
+    return gyro_bias[sensor] + gyro_temp_coeff[sensor] * (temperature(sensor, t) - temp_start_c[sensor]);
+  }
+  Eigen::Vector3d accel_bias_at(std::size_t sensor, double t) const {
+    return accel_bias[sensor] + accel_temp_coeff[sensor] * (temperature(sensor, t) - temp_start_c[sensor]);
+  }
+
   // The sample at schedule time t with the servos exactly at their commanded angles.
   est::DualImuSample sample(double t, double dt) {
     const est::ScheduleState state = est::schedule_at(config.schedule, t);
@@ -48,8 +62,9 @@ struct SyntheticUnit {
       const Eigen::Matrix3d r = rotation(i, state.command_rad[k]);
       if (gyro_bias_walk > 0.0) gyro_bias[k] += walk_step(gyro_bias_walk, dt);
       if (accel_bias_walk > 0.0) accel_bias[k] += walk_step(accel_bias_walk, dt);
-      s.gyro_radps[k] = r.transpose() * body_rate + gyro_bias[k] + noise(config.gyro.noise_density[k], dt);
-      s.accel_mps2[k] = r.transpose() * specific_force + accel_bias[k] + noise(config.accel.noise_density[k], dt);
+      s.gyro_radps[k] = r.transpose() * body_rate + gyro_bias_at(k, t) + noise(config.gyro.noise_density[k], dt);
+      s.accel_mps2[k] = r.transpose() * specific_force + accel_bias_at(k, t) + noise(config.accel.noise_density[k], dt);
+      s.temp_c[k] = temperature(k, t);
     }
     return s;
   }
@@ -64,6 +79,7 @@ est::DualImuSampleT<Scalar> to_scalar(const est::DualImuSample& s) {
     out.command_rad[i] = static_cast<Scalar>(s.command_rad[i]);
     out.gyro_radps[i] = s.gyro_radps[i].cast<Scalar>();
     out.accel_mps2[i] = s.accel_mps2[i].cast<Scalar>();
+    out.temp_c[i] = static_cast<Scalar>(s.temp_c[i]);
   }
   return out;
 }

@@ -132,6 +132,7 @@ inline SyntheticStream make_stream(std::size_t samples, std::uint64_t seed = 1) 
     in.accel_mps2 = {widen(raw.accel1), widen(raw.accel2)};
     raw.temp1 = 25.0f + 0.001f * static_cast<float>(k);
     raw.temp2 = 26.0f;
+    in.temp_c = {static_cast<double>(raw.temp1), static_cast<double>(raw.temp2)};
     raw.flags = 0x3F;
     const est::EstimatorOutput& out = estimator.step(in);
     raw.output_flags = out.flags;

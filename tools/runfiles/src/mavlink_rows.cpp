@@ -70,6 +70,7 @@ est::DualImuSample estimator_input(const RawRow& row) {
     s.command_rad[i] = row.command_rad[i];
     s.gyro_radps[i] = to_vector(row.gyro_radps[i]);
     s.accel_mps2[i] = to_vector(row.accel_mps2[i]);
+    s.temp_c[i] = row.temp_c[i];
   }
   return s;
 }

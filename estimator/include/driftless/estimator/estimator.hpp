@@ -19,6 +19,9 @@ struct DualImuSampleT {
   std::array<Scalar, kSensorCount> command_rad{};
   std::array<Vec3T<Scalar>, kSensorCount> gyro_radps{Vec3T<Scalar>::Zero(), Vec3T<Scalar>::Zero()};
   std::array<Vec3T<Scalar>, kSensorCount> accel_mps2{Vec3T<Scalar>::Zero(), Vec3T<Scalar>::Zero()};
+  // Die temperature of each sensor, °C; NaN when the sample carries none (the filters then keep
+  // the last ΔT). Used only by filters with temperature coefficients.
+  std::array<Scalar, kSensorCount> temp_c{};
 };
 
 // Bits of EstimatorOutput::flags; the stream and the CSV files carry them unchanged.
@@ -80,6 +83,7 @@ class Estimator {
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;
   void advance_time(double t_s);
+  void observe_temperature(int sensor, const Sample& sample);
 
   bool has_previous_ = false;
   double previous_t_s_ = 0.0;

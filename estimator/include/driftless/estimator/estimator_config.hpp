@@ -22,7 +22,11 @@ struct EstimatorConfig {
                          .initial_sigma = 1.0,
                          .gate_chi2 = 16.27,
                          .max_consecutive_rejections = 200,
-                         .recovery_sigma = 0.05};
+                         .recovery_sigma = 0.05,
+                         // ±35/±60 mg over 0…70 °C (datasheet): ≤ 6.5e-3 m/s²/°C, and the
+                         // quadratic term's slope change over a warm-up spread over an hour.
+                         .temperature_coefficient_sigma = 6.5e-3,
+                         .temperature_coefficient_walk = 7e-5};
   // Scale/misalignment and g-sensitivity per sensor, applied before de-rotation (nominal until a
   // calibration is loaded; its end-point rotations live in `geometry`).
   std::array<SensorCalibration, kSensorCount> sensor_calibration{};
