@@ -86,13 +86,16 @@ void read_document(const toml::table& root, const std::string& file, Calibration
     if (!root.contains(key)) issues.push_back({file, 0, std::string(key), "is missing"});
   }
 
+  // Every per-sensor and per-servo table must be there: a missing one is named, not defaulted.
+  const auto required_table = [&](const std::string& name) {
+    const toml::table* t = top.subtable(name);
+    if (t == nullptr) issues.push_back({file, 0, name, "is missing"});
+    return t;
+  };
   for (std::size_t i = 0; i < 2; ++i) {
     const std::string name = sensor_table(i);
-    const toml::table* t = top.subtable(name);
-    if (t == nullptr) {
-      issues.push_back({file, 0, name, "is missing"});
-      continue;
-    }
+    const toml::table* t = required_table(name);
+    if (t == nullptr) continue;
     TableReader r(*t, name, file, issues);
     Required need(*t, name, file, issues);
     est::SensorCalibration& s = c.calibration.sensors[i];
@@ -115,11 +118,8 @@ void read_document(const toml::table& root, const std::string& file, Calibration
 
   for (std::size_t i = 0; i < 2; ++i) {
     const std::string name = servo_table(i);
-    const toml::table* t = top.subtable(name);
-    if (t == nullptr) {
-      issues.push_back({file, 0, name, "is missing"});
-      continue;
-    }
+    const toml::table* t = required_table(name);
+    if (t == nullptr) continue;
     TableReader r(*t, name, file, issues);
     Required need(*t, name, file, issues);
     est::EndpointCalibration ends;

@@ -40,19 +40,6 @@ Eigen::Matrix<double, 3, 6> scale_jacobian(const Eigen::Vector3d& v) {
   return j;
 }
 
-std::vector<BiasKnots::Span> spans_of(const std::vector<Window>& windows, int runs) {
-  std::vector<BiasKnots::Span> spans(static_cast<std::size_t>(runs), {0.0, 0.0});
-  std::vector<bool> seen(static_cast<std::size_t>(runs), false);
-  for (const Window& w : windows) {
-    auto& s = spans[static_cast<std::size_t>(w.run)];
-    if (!seen[static_cast<std::size_t>(w.run)]) s = {w.t_s, w.t_s};
-    seen[static_cast<std::size_t>(w.run)] = true;
-    s.start_s = std::min(s.start_s, w.t_s);
-    s.end_s = std::max(s.end_s, w.t_s);
-  }
-  return spans;
-}
-
 }  // namespace
 
 Eigen::Matrix3d offset_from_end(const SensorFitSetup& setup, const Window& w) {

@@ -88,4 +88,17 @@ Eigen::MatrixXd larger_covariance(const Eigen::MatrixXd& model, const Eigen::Mat
 
 double variance_factor(double chi2, int dof) { return dof > 0 ? std::max(1.0, chi2 / dof) : 1.0; }
 
+std::vector<BiasKnots::Span> spans_of(const std::vector<Window>& windows, int runs) {
+  std::vector<BiasKnots::Span> spans(static_cast<std::size_t>(runs), {0.0, 0.0});
+  std::vector<bool> seen(static_cast<std::size_t>(runs), false);
+  for (const Window& w : windows) {
+    auto& s = spans[static_cast<std::size_t>(w.run)];
+    if (!seen[static_cast<std::size_t>(w.run)]) s = {w.t_s, w.t_s};
+    seen[static_cast<std::size_t>(w.run)] = true;
+    s.start_s = std::min(s.start_s, w.t_s);
+    s.end_s = std::max(s.end_s, w.t_s);
+  }
+  return spans;
+}
+
 }  // namespace driftless::cal

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "bias_knots.hpp"
 #include "driftless/calibrate/procedure_data.hpp"
 
 namespace driftless::cal {
@@ -59,5 +60,8 @@ Eigen::MatrixXd larger_covariance(const Eigen::MatrixXd& model, const Eigen::Mat
 
 // max(1, χ²/dof): the factor that scales the covariance when the data scatter more than modelled.
 double variance_factor(double chi2, int dof);
+
+// The time span each recording's windows cover: where its bias knots go.
+std::vector<BiasKnots::Span> spans_of(const std::vector<Window>& windows, int runs);
 
 }  // namespace driftless::cal

@@ -17,19 +17,6 @@ constexpr int kEndOffset = kMatrixParameters;
 constexpr int kLandingOffset = kEndOffset + 6;
 constexpr int kMaxIterations = 20;
 
-std::vector<BiasKnots::Span> spans_of(const std::vector<Window>& windows, int runs) {
-  std::vector<BiasKnots::Span> spans(static_cast<std::size_t>(runs), {0.0, 0.0});
-  std::vector<bool> seen(static_cast<std::size_t>(runs), false);
-  for (const Window& w : windows) {
-    auto& s = spans[static_cast<std::size_t>(w.run)];
-    if (!seen[static_cast<std::size_t>(w.run)]) s = {w.t_s, w.t_s};
-    seen[static_cast<std::size_t>(w.run)] = true;
-    s.start_s = std::min(s.start_s, w.t_s);
-    s.end_s = std::max(s.end_s, w.t_s);
-  }
-  return spans;
-}
-
 Eigen::Matrix3d row_major(const Eigen::VectorXd& x, int offset) {
   Eigen::Matrix3d m;
   for (int r = 0; r < 3; ++r)
