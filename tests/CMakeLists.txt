@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests that start the project's programs start them through this (see common/program_launcher.hpp).
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " DRIFTLESS_TEST_LAUNCHER)
+
 # driftless_add_gtest(NAME SOURCES src... LIBS lib... [LABELS label...])
 function(driftless_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -8,6 +11,7 @@ function(driftless_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   driftless_target_options(${name})
+  target_compile_definitions(${name} PRIVATE DRIFTLESS_TEST_LAUNCHER="${DRIFTLESS_TEST_LAUNCHER}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

@@ -13,6 +13,7 @@
 #include "driftless/allan/allan_plot.hpp"
 #include "driftless/csv/csv_reader.hpp"
 #include "driftless/csv/csv_writer.hpp"
+#include "common/program_launcher.hpp"
 #include "test_noise.hpp"
 
 namespace driftless::allan {
@@ -49,7 +50,7 @@ class AllanCli : public ::testing::Test {
 
   // Runs the program with `args` (shell words); returns its exit status.
   int run(const std::string& args, const std::string& env = "") {
-    const std::string command = env + " '" DRIFTLESS_ALLAN_EXE "' " + args + " >'" + (dir_ / "stdout").string() +
+    const std::string command = env + " " + driftless::test::shell_launcher_prefix() + "'" DRIFTLESS_ALLAN_EXE "' " + args + " >'" + (dir_ / "stdout").string() +
                                 "' 2>'" + (dir_ / "stderr").string() + "'";
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/program_launcher.hpp"
 #include "driftless/calibrate/calibration_fit.hpp"
 #include "driftless/calibrate/procedure_data.hpp"
 #include "driftless/calibrate/recording.hpp"
@@ -87,7 +88,7 @@ void fit_and_score(std::uint64_t seed, std::array<Group, 4>& groups) {
                           ("driftless_calibrate_rig_" + std::to_string(::getpid()) + "_" + std::to_string(seed));
   fs::create_directories(folder);
   const fs::path tlog = folder / "cal.tlog";
-  const std::string command = std::string(DRIFTLESS_FIRMWARE_EXE) + " --scenario calibration-rig --uncalibrated --seed " +
+  const std::string command = driftless::test::shell_launcher_prefix() + DRIFTLESS_FIRMWARE_EXE + " --scenario calibration-rig --uncalibrated --seed " +
                               std::to_string(seed) + " --serial none --record " + tlog.string() + " --quiet > " +
                               (folder / "firmware.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;

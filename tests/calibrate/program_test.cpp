@@ -9,6 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "common/program_launcher.hpp"
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/unit_config.hpp"
 #include "driftless/runfiles/run_writers.hpp"
@@ -26,7 +27,7 @@ struct Result {
 
 Result run_program(const std::string& arguments, const fs::path& folder) {
   const fs::path log = folder / "output.txt";
-  const std::string command = std::string(DRIFTLESS_CALIBRATE_EXE) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command = driftless::test::shell_launcher_prefix() + DRIFTLESS_CALIBRATE_EXE + " " + arguments + " > " + log.string() + " 2>&1";
   const int raw = std::system(command.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "driftless/csv/csv_reader.hpp"
+#include "common/program_launcher.hpp"
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/parser.hpp"
@@ -41,11 +42,12 @@ Decoded run_and_decode(const std::vector<std::string>& args) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
+  const std::vector<std::string> launched = launched_argv(args);
   std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : launched) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return d;
+  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return d;
   close(out_pipe[1]);
   FILE* out = fdopen(out_pipe[0], "r");
   char line[512];

@@ -14,6 +14,8 @@ target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Independent decoder: node-mavlink must read what our encoder writes. npm installs node-mavlink
 # into the build folder on the first run and reuses it afterwards.
+# The fixture and the firmware start under the cross build's emulator, if any ('|'-separated words).
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "|" node_test_launcher)
 add_executable(mavlink_node_fixture node_fixture_main.cpp)
 target_link_libraries(mavlink_node_fixture PRIVATE driftless::mavlink fmt::fmt)
 driftless_target_options(mavlink_node_fixture)
@@ -22,6 +24,7 @@ set_target_properties(mavlink_node_fixture PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 add_test(NAME MavlinkNodeDecode
   COMMAND ${CMAKE_COMMAND}
           -DFIXTURE=$<TARGET_FILE:mavlink_node_fixture>
+          -DLAUNCHER=${node_test_launcher}
           -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/node_decode_check.cjs
           -DNODE_PREFIX=${CMAKE_BINARY_DIR}/node
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/node_decode
@@ -34,6 +37,7 @@ set_tests_properties(MavlinkNodeDecode PROPERTIES LABELS "mavlink;node" TIMEOUT 
 add_test(NAME MavlinkNodeDecodesFirmwareStream
   COMMAND ${CMAKE_COMMAND}
           -DFIXTURE=$<TARGET_FILE:mavlink_node_fixture>
+          -DLAUNCHER=${node_test_launcher}
           -DFIRMWARE=$<TARGET_FILE:driftless>
           -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/node_decode_check.cjs
           -DNODE_PREFIX=${CMAKE_BINARY_DIR}/node

@@ -2,6 +2,7 @@
 # writes a stream with our encoder, and lets node-mavlink decode and check it.
 #   -DFIXTURE=<mavlink_node_fixture> -DCHECKER=<node_decode_check.cjs> -DNODE_PREFIX=<dir> -DWORK_DIR=<dir>
 #   -DXML_FILES=<a.xml|b.xml>   ('|'-separated: a ';' would split the test's command line)
+#   [-DFIRMWARE=<driftless>] [-DLAUNCHER=<qemu-aarch64|-L|/>]  (the cross build's emulator, '|'-separated)
 foreach(var FIXTURE CHECKER NODE_PREFIX WORK_DIR XML_FILES)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_node_decode.cmake: -D${var}=... is required")
@@ -9,6 +10,7 @@ foreach(var FIXTURE CHECKER NODE_PREFIX WORK_DIR XML_FILES)
 endforeach()
 
 string(REPLACE "|" ";" XML_FILES "${XML_FILES}")
+string(REPLACE "|" ";" LAUNCHER "${LAUNCHER}")
 
 find_program(NODE_EXECUTABLE NAMES node nodejs)
 find_program(NPM_EXECUTABLE NAMES npm)
@@ -36,14 +38,14 @@ file(MAKE_DIRECTORY ${WORK_DIR})
 set(fixture_args ${WORK_DIR})
 if(DEFINED FIRMWARE)
   # The firmware's own stream: a short simulated run recorded as a tlog.
-  execute_process(COMMAND ${FIRMWARE} --scenario lab --uncalibrated --duration 20 --seed 4 --quiet --record ${WORK_DIR}/firmware.tlog
+  execute_process(COMMAND ${LAUNCHER} ${FIRMWARE} --scenario lab --uncalibrated --duration 20 --seed 4 --quiet --record ${WORK_DIR}/firmware.tlog
                   RESULT_VARIABLE firmware_result OUTPUT_QUIET)
   if(NOT firmware_result EQUAL 0)
     message(FATAL_ERROR "driftless --record failed (${firmware_result})")
   endif()
   list(APPEND fixture_args --from-tlog ${WORK_DIR}/firmware.tlog)
 endif()
-execute_process(COMMAND ${FIXTURE} ${fixture_args} RESULT_VARIABLE fixture_result)
+execute_process(COMMAND ${LAUNCHER} ${FIXTURE} ${fixture_args} RESULT_VARIABLE fixture_result)
 if(NOT fixture_result EQUAL 0)
   message(FATAL_ERROR "mavlink_node_fixture failed (${fixture_result})")
 endif()

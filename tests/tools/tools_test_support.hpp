@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/program_launcher.hpp"
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/estimator/schedule.hpp"
@@ -40,9 +41,9 @@ inline std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-// Runs `command` (shell words) with stdout/stderr captured into dir; returns the exit status.
+// Runs `command` (shell words, a program of ours first) with stdout/stderr captured into dir; returns the exit status.
 inline int run_tool(const std::string& command, const fs::path& dir) {
-  const std::string full = command + " >'" + (dir / "stdout.txt").string() + "' 2>'" + (dir / "stderr.txt").string() + "'";
+  const std::string full = driftless::test::shell_launcher_prefix() + command + " >'" + (dir / "stdout.txt").string() + "' 2>'" + (dir / "stderr.txt").string() + "'";
   const int status = std::system(full.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
