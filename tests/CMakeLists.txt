@@ -1,8 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Tests that start the project's programs start them through this (see common/program_launcher.hpp).
-list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " DRIFTLESS_TEST_LAUNCHER)
+# Tests that start the project's programs start them through the cross build's emulator (see
+# common/program_launcher.hpp), named by its full path: some tests run programs with PATH cleared.
+set(driftless_test_launcher_words ${CMAKE_CROSSCOMPILING_EMULATOR})
+if(driftless_test_launcher_words)
+  list(POP_FRONT driftless_test_launcher_words launcher_program)
+  find_program(DRIFTLESS_TEST_LAUNCHER_PROGRAM ${launcher_program} REQUIRED)
+  list(PREPEND driftless_test_launcher_words ${DRIFTLESS_TEST_LAUNCHER_PROGRAM})
+endif()
+list(JOIN driftless_test_launcher_words " " DRIFTLESS_TEST_LAUNCHER)
 
 # driftless_add_gtest(NAME SOURCES src... LIBS lib... [LABELS label...])
 function(driftless_add_gtest name)

@@ -15,7 +15,7 @@ target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Independent decoder: node-mavlink must read what our encoder writes. npm installs node-mavlink
 # into the build folder on the first run and reuses it afterwards.
 # The fixture and the firmware start under the cross build's emulator, if any ('|'-separated words).
-list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "|" node_test_launcher)
+list(JOIN driftless_test_launcher_words "|" node_test_launcher)
 add_executable(mavlink_node_fixture node_fixture_main.cpp)
 target_link_libraries(mavlink_node_fixture PRIVATE driftless::mavlink fmt::fmt)
 driftless_target_options(mavlink_node_fixture)
