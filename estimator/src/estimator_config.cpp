@@ -1,6 +1,6 @@
 #include "driftless/estimator/estimator_config.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -60,11 +60,11 @@ int observability_rank(const Geometry& geometry, double amplitude_rad) {
     stacked.block<3, 3>(3 * static_cast<Eigen::Index>(state), 0) = sensor_to_body<double>(geometry, 0, theta1);
     stacked.block<3, 3>(3 * static_cast<Eigen::Index>(state), 3) = -sensor_to_body<double>(geometry, 1, theta2);
   }
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 12, 6>> svd(stacked);
-  const auto& sv = svd.singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv(i) > 1e-9 * sv(0) ? 1 : 0;
-  return rank;
+  // Rank-revealing QR rather than an SVD: GCC 12 for armhf reports JacobiSVD's own members as
+  // maybe-uninitialized (a false positive that -Werror turns into a failed build).
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 12, 6>> qr(stacked);
+  qr.setThreshold(1e-9);  // relative to the largest pivot
+  return static_cast<int>(qr.rank());
 }
 
 std::vector<ConfigError> validate(const EstimatorConfig& c) {
