@@ -51,7 +51,7 @@ TEST(SimChipsMpu6050Fifo, FramesFollowRegisterOrderAndCountGrowsPerSample) {
   EXPECT_EQ(bench.read(reg::USER_CTRL), bit::USER_FIFO_EN);  // FIFO_RESET self-clears
   const auto before = bench.mpu.output_samples();
   bench.clock.sleep_until(bench.clock.now() + 50 * kMs);
-  const auto samples = bench.mpu.output_samples() - before;
+  const auto samples = static_cast<std::size_t>(bench.mpu.output_samples() - before);
   ASSERT_EQ(samples, 5U);
   ASSERT_EQ(fifo_count(bench), 14 * samples);
   const auto registers = bench.read_block<14>(reg::ACCEL_XOUT_H);
