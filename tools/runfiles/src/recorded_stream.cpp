@@ -95,7 +95,7 @@ RecordingRead read_recording(const std::filesystem::path& path, const FrameCallb
 
   mav::TlogReader reader(in);
   mav::TlogRecord record;
-  std::size_t resume_offset = 0;  // just after the last record whose frame was intact
+  std::uint64_t resume_offset = 0;  // just after the last record whose frame was intact
   mav::TlogReader::Status status{};
   while ((status = reader.next(record)) == mav::TlogReader::Status::record) {
     ++result.records;

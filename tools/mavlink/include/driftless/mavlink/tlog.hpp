@@ -32,7 +32,7 @@ class TlogWriter {
 
 struct TlogRecord {
   std::uint64_t timestamp_us = 0;
-  std::size_t file_offset = 0;          // of the timestamp
+  std::uint64_t file_offset = 0;        // of the timestamp (64-bit: a 32-bit size_t wraps at 4 GiB)
   std::vector<std::uint8_t> frame_bytes;
   std::optional<Frame> frame;           // set when the frame is a valid MAVLink 2 frame we know
 };
@@ -63,7 +63,7 @@ class TlogReader {
 
   std::istream& in_;
   Parser parser_;
-  std::size_t offset_ = 0;
+  std::uint64_t offset_ = 0;
   std::optional<Status> terminal_;
   std::string error_;
 };
