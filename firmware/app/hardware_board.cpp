@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "driftless/hal/linux/gpiod_edge_input.hpp"
 #include "driftless/hal/linux/i2c_adapter_lookup.hpp"
 #include "driftless/hal/linux/i2c_dev_bus.hpp"
@@ -87,7 +89,7 @@ class LinuxBoard final : public HardwareBoard {
   std::string describe() const override {
     std::string text = "linux: I2C " + bus->describe();
     for (std::size_t i = 0; i < 2; ++i) {
-      text += "; data ready " + std::to_string(i + 1) + ": " + (lines[i] ? lines[i]->describe() : "polled on the clock");
+      text += fmt::format("; data ready {}: {}", i + 1, lines[i] ? lines[i]->describe() : "polled on the clock");
     }
     if (pwm[0]) {
       text += "; servos on sysfs PWM " + pwm[0]->channel_path() + " and " + pwm[1]->channel_path();

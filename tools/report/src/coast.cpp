@@ -6,6 +6,7 @@
 #include <optional>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 namespace driftless::report {
 namespace {
@@ -102,7 +103,7 @@ CoastResult coast(const RunData& run, const CorrectedGyroSeries& corrected, cons
   for (std::size_t u = 0; u < 2 && !raw.t_s.empty(); ++u) {
     // The raw sensor's own error, as if that sensor alone were fixed in the body (S_i = B) with
     // its turn-on bias calibrated out.
-    result.tracks.push_back(integrate(run, "raw gyro " + std::to_string(u + 1) + " (turn-on bias removed)", raw.t_s,
+    result.tracks.push_back(integrate(run, fmt::format("raw gyro {} (turn-on bias removed)", u + 1), raw.t_s,
                                       result.from_s, result.to_s,
                                       [&raw, u](std::size_t k) -> std::optional<Eigen::Vector3d> {
                                         if (!raw.valid[u][k]) return std::nullopt;

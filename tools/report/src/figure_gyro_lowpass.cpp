@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "figures.hpp"
 #include "gnuplot_script.hpp"
 #include "series.hpp"
@@ -59,8 +61,8 @@ std::string figure_gyro_lowpass(const CorrectedGyroSeries& corrected, const RawG
     for (std::size_t u = 0; u < 2; ++u) {
       for (std::size_t a = 0; a < 3; ++a) {
         if (u + a > 0) script += ", \\\n     ";
-        script += "$raw using 1:" + std::to_string(2 + 3 * u + a) + " with lines lw 2 lc rgb '" + kColours[3 * u + a] + "' dt " +
-                  (u == 0 ? "1" : "(6,4)") + " title 'gyro " + std::to_string(u + 1) + " " + kAxis[a] + "'";
+        script += fmt::format("$raw using 1:{} with lines lw 2 lc rgb '{}' dt {} title 'gyro {} {}'", 2 + 3 * u + a,
+                              kColours[3 * u + a], u == 0 ? "1" : "(6,4)", u + 1, kAxis[a]);
       }
     }
     script += "\n";
@@ -89,8 +91,7 @@ std::string figure_gyro_lowpass(const CorrectedGyroSeries& corrected, const RawG
   script += "set title " + gnuplot_title(corrected_title) + "\nplot ";
   for (std::size_t a = 0; a < 3; ++a) {
     if (a > 0) script += ", \\\n     ";
-    script += "$corrected using 1:" + std::to_string(2 + a) + " with lines lw 2 lc rgb '" + kColours[a] + "' title 'gyro " +
-              kAxis[a] + "'";
+    script += fmt::format("$corrected using 1:{} with lines lw 2 lc rgb '{}' title 'gyro {}'", 2 + a, kColours[a], kAxis[a]);
   }
   script += "\n";
   if (have_raw) script += "unset multiplot\n";
