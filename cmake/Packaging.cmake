@@ -43,15 +43,11 @@ set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "Firmware and host tools for a rotating dual-IMU unit (TNO DriftLess method).\nRuns two MPU6050s flipped by hobby servos on a Linux board (i2c-dev, libgpiod,\nsysfs PWM or a PCA9685) or a laptop with an MCP2221A USB bridge, estimating\nthe gyro and accelerometer biases with a Kalman filter.")
-# Shared-library dependencies: dpkg-shlibdeps where it can see the target's libraries (native
-# builds), else the Debian 12 package names the binaries link.
-if(CMAKE_CROSSCOMPILING)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "adduser, libc6 (>= 2.36), libstdc++6 (>= 12), libgcc-s1, libgpiod2 (>= 1.6), libhidapi-hidraw0 (>= 0.13), libudev1, libfmt9, libtomlplusplus3, libexpat1")
-else()
-  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")
-endif()
+# Shared-library dependencies from dpkg-shlibdeps (dpkg-dev, part of build-essential), cross
+# builds too: it reads each binary's ELF class and machine and finds the target's libraries in
+# their multiarch folders, which the cross -dev packages installed.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${_packaging}/postinst ${_packaging}/prerm ${_packaging}/postrm ${_packaging}/conffiles)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
