@@ -100,13 +100,15 @@ BiasUpdate BiasFilter<Scalar>::update_states(Eigen::Matrix<Scalar, N, 1>& x, Eig
     return result;
   }
 
-  // K = P Hᵀ S⁻¹, then the Joseph form keeps P symmetric positive definite under rounding.
+  // K = P Hᵀ S⁻¹, then the Joseph form (I−KH)P(I−KH)ᵀ + KRKᵀ keeps P symmetric positive
+  // definite under rounding. I−KH is never formed: A = P − K(HP) and A(I−KH)ᵀ = A − (AHᵀ)Kᵀ are
+  // products through the 3-wide measurement (3N² multiplications each, not N³).
   const Eigen::Matrix<Scalar, N, 3> gain = s_llt.solve(pht.transpose()).transpose();
   x.noalias() += gain * innovation;
-  MatN i_kh = MatN::Identity();
-  i_kh.noalias() -= gain * h;
-  MatN joseph;
-  joseph.noalias() = i_kh * p * i_kh.transpose();
+  MatN joseph = p;
+  joseph.noalias() -= gain * pht.transpose();  // HP = (PHᵀ)ᵀ, P being symmetric
+  const Eigen::Matrix<Scalar, N, 3> aht = joseph * h.transpose();
+  joseph.noalias() -= aht * gain.transpose();
   joseph.noalias() += measurement_variance_ * (gain * gain.transpose());
   p = Scalar(0.5) * (joseph + joseph.transpose());
 
