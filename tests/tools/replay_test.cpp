@@ -84,22 +84,6 @@ TEST(ToolsReplay, BitIdenticalToTheFirmwareOnItsOwnRecording) {
   expect_replay_matches_unit(dir / "again", unit);
 }
 
-// A calibration that matters: g-sensitivity and scale in every sensor, end points off nominal.
-fw::CalibrationFile test_calibration() {
-  fw::CalibrationFile file;
-  for (std::size_t i = 0; i < 2; ++i) {
-    file.calibration.sensors[i].accel_scale_misalignment(1, 1) = 1.02;
-    file.calibration.sensors[i].gyro_scale_misalignment(0, 1) = 0.01;
-    file.calibration.sensors[i].gyro_g_sensitivity(2, 0) = 1.7e-4;
-    est::EndpointCalibration ends;
-    for (std::size_t e = 0; e < 2; ++e)
-      ends.sensor_to_body[e] = est::sensor_to_body<double>(est::Geometry{}, static_cast<int>(i), ends.angle_rad[e] + 0.01);
-    file.calibration.endpoints[i] = ends;
-  }
-  file.calibration.id = est::calibration_id(file.calibration);
-  return file;
-}
-
 TEST(ToolsReplay, BitIdenticalToACalibratedFirmwareWithTheSameCalibration) {
   const fs::path dir = scratch_dir();
   std::string error;

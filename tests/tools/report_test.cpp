@@ -70,6 +70,43 @@ TEST(ToolsReport, WithoutTruthSaysTheResidualIsNotKnowable) {
   EXPECT_NE(read_text(run_dir / "summary.md").find("not knowable"), std::string::npos);
 }
 
+// The raw gyros are de-rotated with the calibration's end points, as the firmware does; without
+// one, with the nominal geometry; a file that cannot be used stops the report.
+TEST(ToolsReport, RawGyrosAreDeRotatedWithTheCalibrationGiven) {
+  const fs::path dir = scratch_dir();
+  const fs::path run_dir = make_run(dir);
+  std::string error;
+  const fw::CalibrationFile calibration = test_calibration();
+  ASSERT_TRUE(fw::write_calibration_file((dir / "cal.toml").string(), calibration, error)) << error;
+  // With the truth: only the true rate, mapped into each sensor's frame, depends on the geometry.
+  const std::string truth = " --truth " + quoted(dir / "truth.csv");
+  ASSERT_EQ(run_tool(DRIFTLESS_REPORT_EXE " " + quoted(run_dir) + truth + " --out " + quoted(dir / "nominal"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  EXPECT_NE(read_text(dir / "stdout.txt").find("geometry of: uncalibrated"), std::string::npos) << read_text(dir / "stdout.txt");
+  ASSERT_EQ(run_tool(DRIFTLESS_REPORT_EXE " " + quoted(run_dir) + truth + " --calibration " + quoted(dir / "cal.toml") +
+                         " --out " + quoted(dir / "calibrated"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  EXPECT_NE(read_text(dir / "stdout.txt").find("geometry of: calibration " + fw::format_calibration_id(calibration.calibration.id)),
+            std::string::npos)
+      << read_text(dir / "stdout.txt");
+  // A figure's script without its "set output" line (which names the folder): data and layout.
+  const auto script = [&](const char* folder, const char* name) {
+    std::istringstream in(read_text(dir / folder / name));
+    std::string kept;
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("set output", 0) != 0) kept += line + "\n";
+    return kept;
+  };
+  EXPECT_NE(script("nominal", "gyro_lowpass.gp"), script("calibrated", "gyro_lowpass.gp"));
+  // The bias estimates come from the unit's stream and do not depend on it.
+  EXPECT_EQ(script("nominal", "bias_estimates.gp"), script("calibrated", "bias_estimates.gp"));
+
+  std::ofstream(dir / "broken.toml") << "format = \"driftless-calibration\"\n";
+  EXPECT_EQ(run_tool(DRIFTLESS_REPORT_EXE " " + quoted(run_dir) + " --calibration " + quoted(dir / "broken.toml") + " --out " +
+                         quoted(dir / "broken"), dir), 2);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("broken.toml"), std::string::npos) << read_text(dir / "stderr.txt");
+}
+
 TEST(ToolsReport, MissingRunFileIsAnErrorNamingIt) {
   const fs::path dir = scratch_dir();
   fs::create_directories(dir / "empty");

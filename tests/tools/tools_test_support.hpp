@@ -19,6 +19,7 @@
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/estimator/schedule.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
 
@@ -49,6 +50,22 @@ inline int run_tool(const std::string& command, const fs::path& dir) {
 }
 
 inline std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+// A calibration that matters: g-sensitivity and scale in every sensor, end points off nominal.
+inline fw::CalibrationFile test_calibration() {
+  fw::CalibrationFile file;
+  for (std::size_t i = 0; i < 2; ++i) {
+    file.calibration.sensors[i].accel_scale_misalignment(1, 1) = 1.02;
+    file.calibration.sensors[i].gyro_scale_misalignment(0, 1) = 0.01;
+    file.calibration.sensors[i].gyro_g_sensitivity(2, 0) = 1.7e-4;
+    est::EndpointCalibration ends;
+    for (std::size_t e = 0; e < 2; ++e)
+      ends.sensor_to_body[e] = est::sensor_to_body<double>(est::Geometry{}, static_cast<int>(i), ends.angle_rad[e] + 0.01);
+    file.calibration.endpoints[i] = ends;
+  }
+  file.calibration.id = est::calibration_id(file.calibration);
+  return file;
+}
 
 // One frame of a synthetic stream and the message it carries.
 struct EncodedFrame {

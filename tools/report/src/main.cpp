@@ -13,6 +13,7 @@
 
 #include "coast.hpp"
 #include "driftless/csv/csv_error.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/config_file.hpp"
 #include "figures.hpp"
 #include "gyro_series.hpp"
@@ -33,6 +34,7 @@ struct Settings {
   std::string truth;
   std::string out_dir;
   std::string config_file;
+  std::string calibration_file;
   std::optional<double> coast_start_s;
   std::optional<double> coast_s;
   std::optional<double> lowpass_s;
@@ -48,6 +50,9 @@ int main(int argc, char** argv) {
   app.add_option("--truth", s.truth, "the simulator's truth CSV (default: RUN_DIR/truth.csv when present)");
   app.add_option("--out", s.out_dir, "folder for the PNGs, their gnuplot scripts and summary.md (default: RUN_DIR)");
   app.add_option("--config", s.config_file, "the unit's configuration file, for its geometry (default: built-in)");
+  app.add_option("--calibration", s.calibration_file,
+                 "the unit's calibration file: the raw gyros are de-rotated with its measured end points "
+                 "(default: the one --config names, else the nominal geometry)");
   app.add_option("--coast-start", s.coast_start_s, "start of the coasting window, s (default: the middle of the run)");
   app.add_option("--coast-s", s.coast_s, "length of the coasting window, s (default: to the end of the run)")
       ->check(CLI::PositiveNumber);
@@ -65,13 +70,20 @@ int main(int argc, char** argv) {
       "coast_attitude.png (Fig. 10) and summary.md into --out.");
   CLI11_PARSE(app, argc, argv);
 
-  est::Geometry geometry;
+  fw::UnitConfig config;
   if (!s.config_file.empty()) {
     const fw::ConfigLoad load = fw::load_config_file(s.config_file);
     for (const auto& issue : load.issues) std::fprintf(stderr, "driftless-report: %s\n", fw::format_issue(issue).c_str());
     if (!load.config) return kExitBadUsage;
-    geometry = load.config->estimator.geometry;
+    config = *load.config;
   }
+  // Only the raw-gyro panels need it, so a run is still reported without a calibration.
+  const bool no_calibration_named = s.calibration_file.empty() && config.calibration.file.empty();
+  const fw::CalibrationChoice calibration = fw::choose_calibration(config, s.calibration_file, no_calibration_named);
+  for (const std::string& e : calibration.errors) std::fprintf(stderr, "driftless-report: %s\n", e.c_str());
+  if (!calibration.ok) return kExitBadUsage;
+  std::printf("driftless-report: raw gyros de-rotated with the geometry of: %s\n", calibration.description.c_str());
+  const est::Geometry& geometry = config.estimator.geometry;
 
   report::RunData run;
   try {
