@@ -25,6 +25,6 @@ echo "main job: receiving the recorded stream as the laptop would"
 "$build/bin/driftless-recv" "$out/stream.tlog" --out "$out/run"
 echo
 echo "main job: figures and summary"
-"$build/bin/driftless-report" "$out/run" --truth "$out/truth.csv" --out "$out/report"
+"$build/bin/driftless-report" "$out/run" --truth "$out/truth.csv" --calibration "$out/calibration.toml" --out "$out/report"
 echo
 echo "main job: calibration in $out/calibration.toml, figures in $out/report/*.png, summary in $out/report/summary.md"
