@@ -7,6 +7,7 @@
 #include "driftless/hal/i2c_bus.hpp"
 #include "driftless/sim_hal/mpu6050_registers.hpp"
 #include "driftless/sim_hal/sim_unit.hpp"
+#include "imu_setup.hpp"
 
 namespace driftless::sim {
 namespace {
@@ -14,14 +15,7 @@ namespace {
 using namespace mpu6050;
 constexpr hal::TimeNs kMs = 1'000'000;
 
-// What a driver does: reset, wake on the gyro PLL, 200 Hz with DLPF 42 Hz, data-ready on.
-void configure_imu(hal::I2cBus& bus, std::uint8_t address) {
-  ASSERT_EQ(hal::write_register(bus, address, reg::PWR_MGMT_1, bit::DEVICE_RESET), hal::I2cStatus::ok);
-  ASSERT_EQ(hal::write_register(bus, address, reg::PWR_MGMT_1, 0x01), hal::I2cStatus::ok);
-  ASSERT_EQ(hal::write_register(bus, address, reg::CONFIG, 3), hal::I2cStatus::ok);
-  ASSERT_EQ(hal::write_register(bus, address, reg::SMPLRT_DIV, 4), hal::I2cStatus::ok);
-  ASSERT_EQ(hal::write_register(bus, address, reg::INT_ENABLE, bit::DATA_RDY), hal::I2cStatus::ok);
-}
+using testing::configure_imu;
 
 std::array<std::int16_t, 7> burst(hal::I2cBus& bus, std::uint8_t address) {
   std::array<std::uint8_t, 14> raw{};
