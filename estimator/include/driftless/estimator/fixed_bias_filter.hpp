@@ -1,0 +1,85 @@
+#pragma once
+// Kalman filter for the biases of one quantity (gyro or accelerometer) of both sensors, its size
+// fixed at compile time. The measurement is the difference of the de-rotated signals,
+// y = z1 − z2 = R1 b1 − R2 b2 + n, so H = [R1, −R2].
+//
+// Without temperature coefficients the state is x = [b1; b2] in R⁶, each bias in its own sensor
+// frame. With them each bias also has a coefficient, bias_i(t) = b_i + k_i·(T_i(t) − T_i,ref), so
+// x = [b1; b2; k1; k2] in R¹² and H = [R1, −R2, R1ΔT1, −R2ΔT2]. T_i,ref is sensor i's temperature at
+// the first sample with a finite temperature after a reset. bias(), sigma(), state() and
+// covariance() always describe the current bias b + k·ΔT.
+#include <array>
+#include <cstdint>
+
+#include "driftless/estimator/bias_filter_config.hpp"
+#include "driftless/estimator/types.hpp"
+
+namespace driftless::est {
+
+template <typename Scalar, bool TemperatureCoefficients>
+class FixedBiasFilter {
+ public:
+  // The state layout.
+  static constexpr bool kTemperatureCoefficients = TemperatureCoefficients;
+  static constexpr int kBiasOffset = 0;         // b1 (3), b2 (3)
+  static constexpr int kCoefficientOffset = 6;  // k1 (3), k2 (3), with temperature coefficients only
+  static constexpr int kStates = TemperatureCoefficients ? 12 : 6;
+  static constexpr int bias_offset(int sensor) { return kBiasOffset + 3 * sensor; }
+  static constexpr int coefficient_offset(int sensor) { return kCoefficientOffset + 3 * sensor; }
+
+  using Vec3 = Vec3T<Scalar>;
+  using Mat3 = Mat3T<Scalar>;
+  using Vec6 = Vec6T<Scalar>;
+  using Mat6 = Mat6T<Scalar>;
+  using State = Eigen::Matrix<Scalar, kStates, 1>;
+  using Covariance = Eigen::Matrix<Scalar, kStates, kStates>;
+  using Jacobian = Eigen::Matrix<Scalar, 3, kStates>;
+  using BiasMap = Eigen::Matrix<Scalar, 6, kStates>;
+
+  // `measurement_variance`: per axis of y, from both sensors' noise densities and the sample interval.
+  FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance);
+
+  void reset();
+  void predict(Scalar dt_s);
+  // Sensor `sensor`'s die temperature for this sample, before update() and bias(). A NaN (no
+  // reading) keeps the last finite ΔT. Does nothing without temperature coefficients.
+  void observe_temperature(int sensor, Scalar temp_c);
+  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2);
+
+  // The current biases [b1 + k1ΔT1; b2 + k2ΔT2] and their covariance.
+  Vec6 state() const;
+  Mat6 covariance() const;
+  Vec3 bias(int sensor) const;
+  Vec3 sigma(int sensor) const;
+  // Temperature coefficient k_i and its σ (zero without the coefficient states).
+  Vec3 temperature_coefficient(int sensor) const;
+  Vec3 temperature_coefficient_sigma(int sensor) const;
+  Scalar temperature_offset(int sensor) const { return delta_t_[static_cast<std::size_t>(sensor)]; }
+
+  std::uint32_t accepted_updates() const { return accepted_; }
+  std::uint32_t rejected_updates() const { return rejected_; }
+  std::uint32_t recoveries() const { return recoveries_; }
+
+ private:
+  // Maps the 12-state to the current biases: [I₆, diag(ΔT1·I₃, ΔT2·I₃)].
+  BiasMap current_bias_map() const;
+
+  BiasFilterConfig config_;
+  Scalar measurement_variance_;
+  State x_;
+  Covariance p_;
+  std::array<bool, kSensorCount> have_reference_{};
+  std::array<Scalar, kSensorCount> reference_c_{};
+  std::array<Scalar, kSensorCount> delta_t_{};
+  std::uint32_t accepted_ = 0;
+  std::uint32_t rejected_ = 0;
+  std::uint32_t recoveries_ = 0;
+  int consecutive_rejections_ = 0;
+};
+
+extern template class FixedBiasFilter<double, false>;
+extern template class FixedBiasFilter<double, true>;
+extern template class FixedBiasFilter<float, false>;
+extern template class FixedBiasFilter<float, true>;
+
+}  // namespace driftless::est

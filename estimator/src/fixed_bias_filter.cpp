@@ -1,0 +1,195 @@
+#include "driftless/estimator/fixed_bias_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace driftless::est {
+
+template <typename Scalar, bool T>
+FixedBiasFilter<Scalar, T>::FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance)
+    : config_(config), measurement_variance_(measurement_variance) {
+  reset();
+}
+
+template <typename Scalar, bool T>
+void FixedBiasFilter<Scalar, T>::reset() {
+  const auto bias_variance = static_cast<Scalar>(config_.initial_sigma * config_.initial_sigma);
+  x_.setZero();
+  p_.setZero();
+  p_.diagonal().template segment<6>(kBiasOffset).setConstant(bias_variance);
+  if constexpr (T) {
+    p_.diagonal().template segment<6>(kCoefficientOffset).setConstant(
+        static_cast<Scalar>(config_.temperature_coefficient_sigma * config_.temperature_coefficient_sigma));
+  }
+  // A new reference with the coefficients forgotten: b alone is the bias at the next reading.
+  have_reference_ = {false, false};
+  delta_t_ = {Scalar(0), Scalar(0)};
+  consecutive_rejections_ = 0;
+}
+
+template <typename Scalar, bool T>
+void FixedBiasFilter<Scalar, T>::observe_temperature(int sensor, Scalar temp_c) {
+  if constexpr (!T) {
+    static_cast<void>(sensor);
+    static_cast<void>(temp_c);
+  } else {
+    if (!std::isfinite(temp_c)) return;
+    const auto k = static_cast<std::size_t>(sensor);
+    if (!have_reference_[k]) {
+      reference_c_[k] = temp_c;
+      have_reference_[k] = true;
+    }
+    delta_t_[k] = temp_c - reference_c_[k];
+  }
+}
+
+template <typename Scalar, bool T>
+void FixedBiasFilter<Scalar, T>::predict(Scalar dt_s) {
+  if (!(dt_s > Scalar(0))) return;
+  for (int sensor = 0; sensor < kSensorCount; ++sensor) {
+    const auto k = static_cast<Scalar>(config_.bias_random_walk[static_cast<std::size_t>(sensor)]);
+    const int first = bias_offset(sensor);
+    if (config_.bias_correlation_time_s > 0.0) {
+      const auto tau = static_cast<Scalar>(config_.bias_correlation_time_s);
+      const Scalar phi = std::exp(-dt_s / tau);
+      const Scalar steady_variance = k * k * tau / Scalar(2);
+      x_.template segment<3>(first) *= phi;
+      p_.template middleRows<3>(first) *= phi;
+      p_.template middleCols<3>(first) *= phi;
+      p_.diagonal().template segment<3>(first).array() += steady_variance * (Scalar(1) - phi * phi);
+    } else {
+      p_.diagonal().template segment<3>(first).array() += k * k * dt_s;
+    }
+  }
+  if constexpr (T) {
+    const auto walk = static_cast<Scalar>(config_.temperature_coefficient_walk);
+    p_.diagonal().template segment<6>(kCoefficientOffset).array() += walk * walk * dt_s;
+  }
+}
+
+template <typename Scalar, bool T>
+BiasUpdate FixedBiasFilter<Scalar, T>::update(const Vec3& difference, const Mat3& r1, const Mat3& r2) {
+  Jacobian h;
+  if constexpr (T) {
+    h << r1, -r2, r1 * delta_t_[0], -r2 * delta_t_[1];
+  } else {
+    h << r1, -r2;
+  }
+  const Vec3 innovation = difference - h * x_;
+  const Eigen::Matrix<Scalar, kStates, 3> pht = p_ * h.transpose();
+  Mat3 s = h * pht;
+  s.diagonal().array() += measurement_variance_;
+  const Eigen::LLT<Mat3> s_llt(s);
+  BiasUpdate result;
+  result.nis = static_cast<double>(innovation.dot(s_llt.solve(innovation)));
+
+  if (s_llt.info() != Eigen::Success || !(result.nis <= config_.gate_chi2)) {
+    ++rejected_;
+    if (++consecutive_rejections_ >= config_.max_consecutive_rejections) {
+      // A shock steps the biases, not the temperature coefficients: only b is widened.
+      const auto widen = static_cast<Scalar>(config_.recovery_sigma * config_.recovery_sigma);
+      p_.diagonal().template segment<6>(kBiasOffset).array() += widen;
+      consecutive_rejections_ = 0;
+      ++recoveries_;
+      result.recovered = true;
+    }
+    return result;
+  }
+
+  // K = P Hᵀ S⁻¹, then the Joseph form (I−KH)P(I−KH)ᵀ + KRKᵀ keeps P symmetric positive
+  // definite under rounding. I−KH is never formed: A = P − K(HP) and A(I−KH)ᵀ = A − (AHᵀ)Kᵀ are
+  // products through the 3-wide measurement (3N² multiplications each, not N³).
+  const Eigen::Matrix<Scalar, kStates, 3> gain = s_llt.solve(pht.transpose()).transpose();
+  x_.noalias() += gain * innovation;
+  Covariance joseph = p_;
+  joseph.noalias() -= gain * pht.transpose();  // HP = (PHᵀ)ᵀ, P being symmetric
+  const Eigen::Matrix<Scalar, kStates, 3> aht = joseph * h.transpose();
+  joseph.noalias() -= aht * gain.transpose();
+  joseph.noalias() += measurement_variance_ * (gain * gain.transpose());
+  p_ = Scalar(0.5) * (joseph + joseph.transpose());
+
+  ++accepted_;
+  consecutive_rejections_ = 0;
+  result.accepted = true;
+  return result;
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::BiasMap FixedBiasFilter<Scalar, T>::current_bias_map() const {
+  BiasMap t = BiasMap::Zero();
+  t.template leftCols<6>().setIdentity();
+  if constexpr (T) {
+    t.template block<3, 3>(0, coefficient_offset(0)).diagonal().setConstant(delta_t_[0]);
+    t.template block<3, 3>(3, coefficient_offset(1)).diagonal().setConstant(delta_t_[1]);
+  }
+  return t;
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Vec6 FixedBiasFilter<Scalar, T>::state() const {
+  if constexpr (T) return current_bias_map() * x_;
+  else return x_;
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Mat6 FixedBiasFilter<Scalar, T>::covariance() const {
+  if constexpr (T) {
+    const BiasMap t = current_bias_map();
+    return t * p_ * t.transpose();
+  } else {
+    return p_;
+  }
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::bias(int sensor) const {
+  if constexpr (T) {
+    return x_.template segment<3>(bias_offset(sensor)) +
+           x_.template segment<3>(coefficient_offset(sensor)) * delta_t_[static_cast<std::size_t>(sensor)];
+  } else {
+    return x_.template segment<3>(bias_offset(sensor));
+  }
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::sigma(int sensor) const {
+  const int b = bias_offset(sensor);
+  if constexpr (T) {
+    // var(b + kΔT) = P_bb + 2ΔT·P_bk + ΔT²·P_kk, per axis.
+    const Scalar dt = delta_t_[static_cast<std::size_t>(sensor)];
+    const int k = coefficient_offset(sensor);
+    Vec3 variance;
+    for (int axis = 0; axis < 3; ++axis)
+      variance(axis) = p_(b + axis, b + axis) + Scalar(2) * dt * p_(b + axis, k + axis) + dt * dt * p_(k + axis, k + axis);
+    return variance.cwiseMax(Scalar(0)).cwiseSqrt();
+  } else {
+    return p_.diagonal().template segment<3>(b).cwiseSqrt();
+  }
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperature_coefficient(int sensor) const {
+  if constexpr (T) {
+    return x_.template segment<3>(coefficient_offset(sensor));
+  } else {
+    static_cast<void>(sensor);
+    return Vec3::Zero();
+  }
+}
+
+template <typename Scalar, bool T>
+typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperature_coefficient_sigma(int sensor) const {
+  if constexpr (T) {
+    return p_.diagonal().template segment<3>(coefficient_offset(sensor)).cwiseSqrt();
+  } else {
+    static_cast<void>(sensor);
+    return Vec3::Zero();
+  }
+}
+
+template class FixedBiasFilter<double, false>;
+template class FixedBiasFilter<double, true>;
+template class FixedBiasFilter<float, false>;
+template class FixedBiasFilter<float, true>;
+
+}  // namespace driftless::est
