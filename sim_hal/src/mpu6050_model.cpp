@@ -134,7 +134,7 @@ void Mpu6050Model::write_register(std::uint8_t reg, std::uint8_t value, hal::Tim
   if (!bank_.check_write(reg, value, t)) return;
   switch (reg) {
     case reg::PWR_MGMT_1: write_pwr_mgmt_1(value, t); return;
-    case reg::USER_CTRL: write_user_ctrl(value); return;
+    case reg::USER_CTRL: write_user_ctrl(t, value); return;
     case reg::SIGNAL_PATH_RESET: signal_path_reset(value); return;  // self-clearing: reads 0
     case reg::FIFO_R_W: fifo_push(value); return;
     case reg::CONFIG:
@@ -162,8 +162,13 @@ void Mpu6050Model::write_pwr_mgmt_1(std::uint8_t value, hal::TimeNs t) {
   update_clocking(t);
 }
 
-void Mpu6050Model::write_user_ctrl(std::uint8_t value) {
-  if ((value & bit::FIFO_RESET) != 0) fifo_clear();
+void Mpu6050Model::write_user_ctrl(hal::TimeNs t, std::uint8_t value) {
+  // The register map: FIFO_RESET "resets the FIFO buffer when set to 1 while FIFO_EN equals 0".
+  // Set together with FIFO_EN the real chip keeps its FIFO, and so does the model.
+  if ((value & bit::FIFO_RESET) != 0) {
+    if ((value & bit::USER_FIFO_EN) == 0) fifo_clear();
+    else bank_.report(t, reg::USER_CTRL, value, RegisterErrorKind::ignored_write);
+  }
   if ((value & bit::SIG_COND_RESET) != 0) {
     signal_path_reset(bit::GYRO_RESET | bit::ACCEL_RESET | bit::TEMP_RESET);
     for (std::uint8_t r = reg::ACCEL_XOUT_H; r <= reg::GYRO_ZOUT_L; ++r) bank_.set(r, 0);

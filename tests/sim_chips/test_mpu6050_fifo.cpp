@@ -21,6 +21,14 @@ void distinct_axes(MpuBench& bench) {
   bench.signal.gyro_radps = Eigen::Vector3d(-1.0, 2.0, -3.0) * (3.14159265358979323846 / 180.0);  // -131, 262, -393
 }
 
+// As the register map asks: FIFO_RESET while FIFO_EN is 0, then FIFO_EN. FIFO_RESET self-clears.
+void reset_and_enable_fifo(MpuBench& bench) {
+  bench.write(reg::USER_CTRL, bit::FIFO_RESET);
+  EXPECT_EQ(bench.read(reg::USER_CTRL), 0);
+  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN);
+  EXPECT_EQ(bench.read(reg::USER_CTRL), bit::USER_FIFO_EN);
+}
+
 std::uint16_t fifo_count(MpuBench& bench) {
   const auto b = bench.read_block<2>(reg::FIFO_COUNTH);
   return static_cast<std::uint16_t>((b[0] << 8) | b[1]);
@@ -39,6 +47,29 @@ std::vector<std::uint8_t> read_fifo(MpuBench& bench, std::size_t n) {
   return out;
 }
 
+// The register map: FIFO_RESET "resets the FIFO buffer when set to 1 while FIFO_EN equals 0". A
+// driver that sets it together with FIFO_EN keeps a full FIFO on the real chip, so on the model too.
+TEST(SimChipsMpu6050Fifo, FifoResetActsOnlyWhileTheFifoIsDisabled) {
+  MpuBench bench;
+  bench.write(reg::SMPLRT_DIV, 9);  // 100 Hz
+  bench.wake();
+  bench.write(reg::FIFO_EN, bit::XG_FIFO_EN | bit::YG_FIFO_EN | bit::ZG_FIFO_EN | bit::ACCEL_FIFO_EN);
+  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN);
+  bench.clock.sleep_until(bench.clock.now() + 50 * kMs);
+  const std::uint16_t filled = fifo_count(bench);
+  ASSERT_GE(filled, 12 * 4);
+
+  bench.mpu.clear_errors();
+  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  EXPECT_GE(fifo_count(bench), filled) << "FIFO_RESET with FIFO_EN set cleared the FIFO";
+  ASSERT_EQ(bench.mpu.errors().size(), 1U) << bench.mpu.describe_errors();
+  EXPECT_EQ(bench.mpu.errors()[0].kind, RegisterErrorKind::ignored_write);
+  EXPECT_EQ(bench.read(reg::USER_CTRL), bit::USER_FIFO_EN);  // FIFO_RESET still self-clears
+
+  bench.write(reg::USER_CTRL, bit::FIFO_RESET);  // FIFO_EN cleared in the same write: it resets
+  EXPECT_EQ(fifo_count(bench), 0U);
+}
+
 TEST(SimChipsMpu6050Fifo, FramesFollowRegisterOrderAndCountGrowsPerSample) {
   MpuBench bench;
   distinct_axes(bench);
@@ -47,8 +78,7 @@ TEST(SimChipsMpu6050Fifo, FramesFollowRegisterOrderAndCountGrowsPerSample) {
   bench.wake();
   bench.write(reg::FIFO_EN, bit::TEMP_FIFO_EN | bit::XG_FIFO_EN | bit::YG_FIFO_EN | bit::ZG_FIFO_EN |
                                 bit::ACCEL_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
-  EXPECT_EQ(bench.read(reg::USER_CTRL), bit::USER_FIFO_EN);  // FIFO_RESET self-clears
+  reset_and_enable_fifo(bench);
   const auto before = bench.mpu.output_samples();
   bench.clock.sleep_until(bench.clock.now() + 50 * kMs);
   const auto samples = static_cast<std::size_t>(bench.mpu.output_samples() - before);
@@ -69,7 +99,7 @@ TEST(SimChipsMpu6050Fifo, GyroOnlyFramesAreSixBytesXyz) {
   bench.write(reg::CONFIG, 1);
   bench.wake();
   bench.write(reg::FIFO_EN, bit::XG_FIFO_EN | bit::YG_FIFO_EN | bit::ZG_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  reset_and_enable_fifo(bench);
   bench.clock.sleep_until(bench.clock.now() + 3 * kMs);
   const std::uint16_t count = fifo_count(bench);
   ASSERT_GT(count, 0);
@@ -87,7 +117,7 @@ TEST(SimChipsMpu6050Fifo, OverflowDropsTheOldestBytesAndSetsTheFlag) {
   bench.wake();
   bench.write(reg::INT_ENABLE, bit::FIFO_OFLOW);
   bench.write(reg::FIFO_EN, bit::ACCEL_FIFO_EN | bit::XG_FIFO_EN | bit::YG_FIFO_EN | bit::ZG_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  reset_and_enable_fifo(bench);
   (void)bench.read(reg::INT_STATUS);
   bench.clock.sleep_until(bench.clock.now() + 200 * kMs);  // 200 frames of 12 bytes > 1024
   EXPECT_NE(bench.read(reg::INT_STATUS) & bit::FIFO_OFLOW, 0);
@@ -109,7 +139,7 @@ TEST(SimChipsMpu6050Fifo, EmptyFifoReturnsTheLastByteRead) {
   bench.write(reg::SMPLRT_DIV, 255);
   bench.wake();
   bench.write(reg::FIFO_EN, bit::ZG_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  reset_and_enable_fifo(bench);
   bench.clock.sleep_until(bench.clock.now() + 260 * kMs);
   ASSERT_EQ(fifo_count(bench), 2);
   const auto bytes = read_fifo(bench, 4);
@@ -124,7 +154,7 @@ TEST(SimChipsMpu6050Fifo, CountLatchesOnlyWhenTheHighByteIsRead) {
   bench.write(reg::CONFIG, 1);
   bench.wake();
   bench.write(reg::FIFO_EN, bit::ACCEL_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  reset_and_enable_fifo(bench);
   bench.clock.sleep_until(bench.clock.now() + 10 * kMs);
   const std::uint16_t latched = fifo_count(bench);
   ASSERT_GT(latched, 0);
@@ -139,7 +169,7 @@ TEST(SimChipsMpu6050Fifo, InjectedOverflowFillsTheFifoAtOnce) {
   bench.write(reg::SMPLRT_DIV, 255);
   bench.wake();
   bench.write(reg::FIFO_EN, bit::ACCEL_FIFO_EN | bit::XG_FIFO_EN | bit::YG_FIFO_EN | bit::ZG_FIFO_EN);
-  bench.write(reg::USER_CTRL, bit::USER_FIFO_EN | bit::FIFO_RESET);
+  reset_and_enable_fifo(bench);
   bench.mpu.force_fifo_overflow(bench.clock.now());
   EXPECT_EQ(fifo_count(bench), 1024);
   EXPECT_NE(bench.read(reg::INT_STATUS) & bit::FIFO_OFLOW, 0);

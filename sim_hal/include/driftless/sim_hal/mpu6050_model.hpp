@@ -66,7 +66,7 @@ class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {
   std::uint8_t read_register(std::uint8_t reg, hal::TimeNs t);
   void write_register(std::uint8_t reg, std::uint8_t value, hal::TimeNs t);
   void write_pwr_mgmt_1(std::uint8_t value, hal::TimeNs t);
-  void write_user_ctrl(std::uint8_t value);
+  void write_user_ctrl(hal::TimeNs t, std::uint8_t value);
   void signal_path_reset(std::uint8_t paths);
   void update_clocking(hal::TimeNs t);
   void configure_filters();
