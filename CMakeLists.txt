@@ -15,19 +15,26 @@ include(DriftlessCompileOptions)
 
 option(DRIFTLESS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRIFTLESS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DRIFTLESS_WITH_HARDWARE
+       "Build the hardware backends (i2c-dev, libgpiod, sysfs PWM, MCP2221A over hidapi); OFF builds the simulated unit and the tools without libgpiod and hidapi"
+       ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
-# Dependencies point one way: estimator <- drivers/firmware, hal <- drivers, sim_hal, firmware.
+# Dependencies point one way, each folder using only those above it:
+#   estimator (Eigen only), hal (nothing of ours)
+#   drivers -> hal;  sim_hal -> hal
+#   firmware -> estimator, drivers, hal (firmware/sim_board alone also -> sim_hal)
+#   tools -> firmware, estimator, hal (tools/bench alone also -> sim_hal)
 add_subdirectory(estimator)
 add_subdirectory(hal)
 add_subdirectory(sim_hal)
 add_subdirectory(drivers)
-add_subdirectory(tools)
 add_subdirectory(firmware)
+add_subdirectory(tools)
 
 if(DRIFTLESS_BUILD_TESTS)
   enable_testing()

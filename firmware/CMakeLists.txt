@@ -1,3 +1,15 @@
+# Everything the unit runs, and what the program needs beside it on a Linux host:
+#   mavlink/    the MAVLink 2 wire protocol and dialect (heap-free; the tools read with it too)
+#   csv/        CSV tables on a host (--truth; the tools' run folders)
+#   recording/  the tlog and run-folder formats and writers (--record, --truth)
+#   cli/        the command-line conventions of every program
+#   include/, src/  the unit configuration and the firmware core (superloop, streams, commands)
+#   sim_board/  the simulated unit composed as a board (program, bench, tests, benchmarks)
+#   app/        the driftless program
+add_subdirectory(mavlink)
+add_subdirectory(csv)
+add_subdirectory(recording)
+
 # The unit's configuration file, shared with the laptop tools (replay reads the same file).
 add_library(driftless_unit_config STATIC src/config_file.cpp src/calibration_file.cpp)
 add_library(driftless::unit_config ALIAS driftless_unit_config)
@@ -5,9 +17,11 @@ target_include_directories(driftless_unit_config PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(driftless_unit_config PUBLIC driftless::estimator PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
 driftless_target_options(driftless_unit_config)
 
+add_subdirectory(cli)
+
 # The superloop and everything it composes, written only against hal/ interfaces.
 add_library(driftless_firmware_core STATIC
-  src/command_handler.cpp src/device_settings.cpp src/sample_pairer.cpp src/stream_publisher.cpp
+  src/command_handler.cpp src/device_settings.cpp src/link_report.cpp src/sample_pairer.cpp src/stream_publisher.cpp
   src/superloop.cpp src/tx_queue.cpp)
 add_library(driftless::firmware_core ALIAS driftless_firmware_core)
 target_include_directories(driftless_firmware_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -16,16 +30,5 @@ target_link_libraries(driftless_firmware_core
   PRIVATE fmt::fmt)
 driftless_target_options(driftless_firmware_core)
 
-# The program. Its app/ folder composes the boards: the simulated unit (the only code outside
-# sim_hal/ allowed to see the simulation), and the hardware backends when they are built.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
-add_executable(driftless app/main.cpp app/sim_board.cpp app/tlog_recorder.cpp app/paced_stream.cpp app/run_summary.cpp)
-target_link_libraries(driftless PRIVATE driftless::firmware_core driftless::sim_hal driftless::hal_posix driftless::csv
-                      CLI11::CLI11 fmt::fmt)
-if(TARGET driftless_hardware_board)
-  target_compile_definitions(driftless PRIVATE DRIFTLESS_HAVE_HARDWARE=1)
-  target_link_libraries(driftless PRIVATE driftless_hardware_board)
-endif()
-driftless_target_options(driftless)
+add_subdirectory(sim_board)
+add_subdirectory(app)

@@ -11,6 +11,12 @@ add_library(driftless::hal_posix ALIAS driftless_hal_posix)
 target_link_libraries(driftless_hal_posix PUBLIC driftless::hal)
 driftless_target_options(driftless_hal_posix)
 
+# The hardware backends need libgpiod and hidapi; a laptop that only simulates can leave them out.
+if(NOT DRIFTLESS_WITH_HARDWARE)
+  message(STATUS "driftless: hardware backends not built (DRIFTLESS_WITH_HARDWARE=OFF): --hal linux and mcp2221 are refused")
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBGPIOD REQUIRED IMPORTED_TARGET libgpiod>=1.6)
 pkg_check_modules(HIDAPI_HIDRAW REQUIRED IMPORTED_TARGET hidapi-hidraw)

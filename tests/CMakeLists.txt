@@ -23,12 +23,17 @@ function(driftless_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-set(DRIFTLESS_TEST_AREAS "estimator;sim_chips;sim_physics;drivers;mavlink;allan;firmware;tools;calibrate;structure;hardware"
+set(DRIFTLESS_TEST_AREAS "estimator;sim_chips;sim_physics;drivers;mavlink;allan;firmware;tools;calibrate;bench;structure;hardware"
     CACHE STRING "Test folders to build (a developer may narrow it to the area at hand)")
 foreach(area ${DRIFTLESS_TEST_AREAS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    message(FATAL_ERROR "DRIFTLESS_TEST_AREAS names '${area}', which is no folder of tests/")
   endif()
+  if(area STREQUAL "hardware" AND NOT DRIFTLESS_WITH_HARDWARE)
+    message(STATUS "driftless: tests/hardware not built: DRIFTLESS_WITH_HARDWARE=OFF builds no hardware backends to test")
+    continue()
+  endif()
+  add_subdirectory(${area})
 endforeach()
 
 if(DRIFTLESS_BUILD_BENCHMARKS)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "driftless/firmware/superloop.hpp"
-#include "sim_board.hpp"
+#include "truth_window.hpp"
 
 namespace driftless::app {
 
@@ -34,7 +34,8 @@ struct RunFacts {
   std::uint64_t link_stalls = 0;
 };
 
+// `truth` null: a hardware run, no comparison with the truth.
 std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, const OutputAverager& averager,
-                           const SimBoard* sim);
+                           const TruthWindow* truth);
 
 }  // namespace driftless::app

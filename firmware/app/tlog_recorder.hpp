@@ -8,7 +8,7 @@
 #include <string>
 
 #include "driftless/firmware/stream_publisher.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 
 namespace driftless::app {
 

@@ -36,7 +36,7 @@ drv::Mpu6050Config mpu6050_settings(const UnitConfig& config, int sensor) {
   const double internal_hz = config.imu.dlpf_cfg == 0 ? 8000.0 : 1000.0;
   c.sample_rate_divider = static_cast<std::uint8_t>(std::lround(internal_hz / config.estimator.sample_rate_hz) - 1);
   c.mode = config.imu.read_mode == ImuReadMode::fifo ? drv::ReadMode::fifo : drv::ReadMode::data_ready;
-  c.fifo_temperature = true;
+  c.fifo_temperature = config.imu.fifo_temperature;
   return c;
 }
 

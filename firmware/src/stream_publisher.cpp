@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "driftless/mavlink/dialect.hpp"
-#include "driftless/mavlink/link_budget.hpp"
 
 namespace driftless::fw {
 namespace {
 
 constexpr std::uint64_t kHeartbeatIntervalUsec = 1'000'000;
 // HIGHRES_IMU.fields_updated: x/y/z acc, x/y/z gyro, temperature.
-constexpr std::uint16_t kHighresFieldsUpdated = 0x003F | 0x1000;
+constexpr std::uint16_t kHighresTemperatureUpdated = 0x1000;
+constexpr std::uint16_t kHighresFieldsUpdated = 0x003F | kHighresTemperatureUpdated;
 
 std::array<float, 3> to_float3(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
@@ -27,6 +27,24 @@ static_assert(est::output_flags::degraded == static_cast<unsigned>(mav::Driftles
 static_assert(est::output_flags::timing_anomaly == static_cast<unsigned>(mav::DriftlessOutputFlags::timing_anomaly));
 static_assert(est::output_flags::filter_recovered == static_cast<unsigned>(mav::DriftlessOutputFlags::filter_recovered));
 
+// The mean of the sensors' fresh temperatures; without any, the field is not marked updated.
+void set_temperature(mav::msg::HighresImu& m, const StreamSample& sample) {
+  using F = mav::DriftlessSampleFlags;
+  float sum = 0.0f;
+  int count = 0;
+  for (const auto& [index, fresh] : {std::pair{0, F::temp1_fresh}, std::pair{1, F::temp2_fresh}}) {
+    if ((sample.sample_flags & static_cast<std::uint16_t>(fresh)) == 0) continue;
+    sum += sample.temp_c[static_cast<std::size_t>(index)];
+    ++count;
+  }
+  m.fields_updated = kHighresFieldsUpdated;
+  if (count == 0) {
+    m.fields_updated &= static_cast<std::uint16_t>(~kHighresTemperatureUpdated);
+    return;
+  }
+  m.temperature = count == 2 ? 0.5f * sum : sum;
+}
+
 double per_second(double sample_rate_hz, int decimation) {
   return decimation > 0 ? sample_rate_hz / decimation : 0.0;
 }
@@ -41,16 +59,18 @@ StreamRates stream_rates_from(const UnitConfig& config) {
   return r;
 }
 
-LinkCheck check_link_budget(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud) {
-  const std::array<mav::Stream, 5> streams{{
+UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz) {
+  return {{
       {&mav::msg::Heartbeat::info, 1.0},
       {&mav::msg::HighresImu::info, per_second(sample_rate_hz, rates.highres_decimation)},
       {&mav::msg::DriftlessRawSample::info, per_second(sample_rate_hz, rates.raw_decimation)},
       {&mav::msg::DriftlessBias::info, per_second(sample_rate_hz, rates.bias_decimation)},
       {&mav::msg::DriftlessStatus::info, status_rate_hz},
   }};
-  const auto baud_rate = static_cast<std::uint32_t>(baud);
-  return {mav::evaluate_link(streams, baud_rate).fits, mav::describe_link_budget(streams, baud_rate)};
+}
+
+bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud) {
+  return mav::evaluate_link(unit_streams(sample_rate_hz, rates, status_rate_hz), static_cast<std::uint32_t>(baud)).fits;
 }
 
 StreamPublisher::StreamPublisher(const UnitConfig& config, TxQueue* tx)
@@ -81,8 +101,7 @@ void StreamPublisher::publish_sample(const StreamSample& sample, const est::Esti
     m.xgyro = static_cast<float>(out.gyro_radps.x());
     m.ygyro = static_cast<float>(out.gyro_radps.y());
     m.zgyro = static_cast<float>(out.gyro_radps.z());
-    m.temperature = 0.5f * (sample.temp_c[0] + sample.temp_c[1]);
-    m.fields_updated = kHighresFieldsUpdated;
+    set_temperature(m, sample);
     m.id = 0;
     queue(m);
   }

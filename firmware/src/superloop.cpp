@@ -79,9 +79,9 @@ bool Superloop::start(std::string& error) {
     servo_[i] = std::make_unique<drv::Servo>(*outputs[i], servo_settings(config_, static_cast<int>(i)));
     const drv::ServoResult r = servo_[i]->set_angle(initial.command_rad[i]);
     const drv::ServoStatus e = servo_[i]->enable();
-    if ((r.status != drv::ServoStatus::ok && r.status != drv::ServoStatus::clamped) || e != drv::ServoStatus::ok) {
+    if (!drv::command_applied(r.status) || e != drv::ServoStatus::ok) {
       error = fmt::format("servo {} could not be commanded: {}. Check servo.pulse_at_*_end_us{}.", i + 1,
-                          drv::to_string(r.status != drv::ServoStatus::ok ? r.status : e), i + 1);
+                          drv::to_string(!drv::command_applied(r.status) ? r.status : e), i + 1);
       return false;
     }
     scheduled_[i] = initial.command_rad[i];
@@ -178,12 +178,17 @@ void Superloop::read_sensors() {
   }
 }
 
+// A command the servo did not take is tried again on the next sample, not at the next change of
+// the schedule; until it is taken the firmware keeps de-rotating with the angle the servo holds.
 void Superloop::command_servos(const std::array<double, 2>& command) {
   for (std::size_t i = 0; i < 2; ++i) {
     if (command[i] == scheduled_[i]) continue;
     const drv::ServoResult r = servo_[i]->set_angle(command[i]);
-    if (r.status != drv::ServoStatus::ok) ++counters_.servo_errors;
-    if (config_.servo.cut_pulse_at_rest && servo_[i]->enable() != drv::ServoStatus::ok) ++counters_.servo_errors;
+    if (!drv::command_applied(r.status) ||
+        (config_.servo.cut_pulse_at_rest && servo_[i]->enable() != drv::ServoStatus::ok)) {
+      ++counters_.servo_errors;
+      continue;
+    }
     scheduled_[i] = command[i];
     commanded_[i] = r.applied_angle_rad;
   }
@@ -218,10 +223,12 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
     const drv::ImuSample& m = *sensor[i];
     s.input.gyro_radps[i] = as_transmitted(m.gyro_radps);
     s.input.accel_mps2[i] = as_transmitted(m.accel_mps2);
-    s.temp_c[i] = static_cast<float>(m.temp_c);
-    s.input.temp_c[i] = as_transmitted(m.temp_c);
     flags |= i == 0 ? sample_flags::gyro1_fresh | sample_flags::accel1_fresh : sample_flags::gyro2_fresh | sample_flags::accel2_fresh;
-    if (m.temp_valid) flags |= i == 0 ? sample_flags::temp1_fresh : sample_flags::temp2_fresh;
+    if (m.temp_valid) {  // otherwise NaN: the filters keep their last temperature offset
+      s.temp_c[i] = static_cast<float>(m.temp_c);
+      s.input.temp_c[i] = as_transmitted(m.temp_c);
+      flags |= i == 0 ? sample_flags::temp1_fresh : sample_flags::temp2_fresh;
+    }
     const drv::Mpu6050Scales& sc = imu_[i]->scales();
     if (saturated(m.gyro_radps, sc.gyro_radps_per_lsb * 32767.0) || saturated(m.accel_mps2, sc.accel_mps2_per_lsb * 32767.0))
       flags |= i == 0 ? sample_flags::sensor1_saturated : sample_flags::sensor2_saturated;
@@ -256,8 +263,7 @@ UnitHealth Superloop::health() const {
 }
 
 bool Superloop::set_stream_rates(const StreamRates& rates) {
-  if (board_.link != nullptr &&
-      !check_link_budget(config_.estimator.sample_rate_hz, rates, config_.link.status_rate_hz, config_.link.baud).fits)
+  if (board_.link != nullptr && !link_fits(config_.estimator.sample_rate_hz, rates, config_.link.status_rate_hz, config_.link.baud))
     return false;
   publisher_.set_rates(rates);
   return true;

@@ -6,6 +6,6 @@ foreach(src ${DRIFTLESS_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE benchmark::benchmark benchmark::benchmark_main
                         driftless::estimator driftless::hal driftless::firmware_core driftless::drivers
-                        $<$<TARGET_EXISTS:driftless_sim_hal>:driftless::sim_hal>)
+                        driftless::sim_board)
   driftless_target_options(${name})
 endforeach()

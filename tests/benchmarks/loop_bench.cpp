@@ -9,6 +9,7 @@
 #include <string>
 
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/mpu6050_registers.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 
@@ -27,25 +28,17 @@ void BM_SuperloopWithSim(benchmark::State& state) {
   const auto preset = state.range(0) == 0 ? sim::UnitPreset::datasheet : sim::UnitPreset::ideal;
   sim::SimUnitConfig unit_config = sim::make_scenario("lab", preset)->unit;
   unit_config.truth_capacity = 16;
-  sim::SimUnit unit(unit_config, 3);
-  NullLink link;
-  fw::Board board;
-  board.i2c = &unit.i2c();
-  board.clock = &unit.clock();
-  board.data_ready = {&unit.data_ready(0), &unit.data_ready(1)};
-  board.link = &link;
   const fw::UnitConfig config;
-  fw::Superloop loop(board, config);
+  simboard::SimBoard sim(unit_config, config, 3);
+  NullLink link;
+  fw::Superloop loop(sim.board(&link), config);
   std::string error;
   if (!loop.start(error)) {
     state.SkipWithError(error.c_str());
     return;
   }
   const std::uint64_t pairs_start = loop.counters().pairs;
-  for (auto _ : state) {
-    const hal::TimeNs end = unit.clock().now() + hal::kNsPerSecond;
-    while (unit.clock().now() < end) loop.iterate();
-  }
+  for (auto _ : state) sim.run_until(loop, sim.unit().clock().now() + hal::kNsPerSecond);
   const auto pairs = static_cast<double>(loop.counters().pairs - pairs_start);
   state.SetItemsProcessed(static_cast<std::int64_t>(pairs));
   state.counters["real_time_factor"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -18,8 +18,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 # End to end: the firmware records its simulated calibration rig, the fit is scored against the
 # simulator's truth.
-if(TARGET driftless)
-  target_sources(calibrate_tests PRIVATE calibration_rig_test.cpp)
-  target_compile_definitions(calibrate_tests PRIVATE DRIFTLESS_FIRMWARE_EXE="$<TARGET_FILE:driftless>")
-  add_dependencies(calibrate_tests driftless)
-endif()
+target_sources(calibrate_tests PRIVATE calibration_rig_test.cpp)
+target_link_libraries(calibrate_tests PRIVATE driftless::sim_board)
+target_compile_definitions(calibrate_tests PRIVATE DRIFTLESS_FIRMWARE_EXE="$<TARGET_FILE:driftless>")
+add_dependencies(calibrate_tests driftless)

@@ -22,6 +22,7 @@
 #include "driftless/calibrate/recording.hpp"
 #include "driftless/firmware/unit_config.hpp"
 #include "driftless/sim_hal/calibration_truth.hpp"
+#include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 #include "procedure_simulator.hpp"
 
@@ -30,20 +31,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The unit the firmware builds for the scenario (as its SimBoard does: geometry from the
-// configuration), so its calibration_truth() is the recorded unit's. The end points are taken at
+// The unit the firmware builds for the scenario (composed by the same SimBoard), so its
+// calibration_truth() is the recorded unit's. The end points are taken at
 // the angles the firmware really commanded (the PCA9685's pulse resolution puts them a little
 // off ±90°), which the fit reports as the end points' angle_rad.
 std::array<test::TrueSensor, 2> simulator_truth(std::uint64_t seed, const fw::UnitConfig& config,
                                                 const std::array<std::array<double, 2>, 2>& commanded_rad, double& latitude_deg) {
   std::optional<sim::Scenario> scenario = sim::make_scenario("calibration-rig", sim::UnitPreset::datasheet);
   EXPECT_TRUE(scenario);
-  for (std::size_t i = 0; i < 2; ++i) {
-    scenario->unit.world.mounts[i].axis_b = config.estimator.geometry.axis[i];
-    scenario->unit.world.mounts[i].mounting = config.estimator.geometry.mounting[i];
-  }
   latitude_deg = scenario->unit.world.latitude_rad * 180.0 / 3.141592653589793;
-  const sim::SimUnit unit(scenario->unit, seed);
+  const simboard::SimBoard board(scenario->unit, config, seed);
+  const sim::SimUnit& unit = board.unit();
   const sim::UnitCalibrationTruth truth = unit.calibration_truth();
   std::array<test::TrueSensor, 2> out;
   for (std::size_t i = 0; i < 2; ++i) {

@@ -12,7 +12,7 @@
 #include "common/program_launcher.hpp"
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/unit_config.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 #include "procedure_simulator.hpp"
 
 namespace driftless::cal {
@@ -91,7 +91,7 @@ TEST_F(CalibrateProgram, LatitudeIsRequired) {
   o.steps = {{0}};
   const fs::path raw = write_raw_csv(o, folder_, "raw.csv");
   const Result r = run_program(raw.string(), folder_);
-  EXPECT_EQ(r.status, 106) << r.output;  // CLI11's RequiredError
+  EXPECT_EQ(r.status, 2) << r.output;  // a bad command line, as every program says it
   EXPECT_NE(r.output.find("--latitude-deg"), std::string::npos) << r.output;
 }
 

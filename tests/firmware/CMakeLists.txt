@@ -6,13 +6,13 @@ target_compile_definitions(firmware_config_tests PRIVATE
   DRIFTLESS_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/driftless.toml")
 
 driftless_add_gtest(firmware_loop_tests
-  SOURCES superloop_test.cpp commands_test.cpp float_rounding_test.cpp
-  LIBS driftless::firmware_core driftless::sim_hal
+  SOURCES superloop_test.cpp commands_test.cpp float_rounding_test.cpp link_report_test.cpp
+  LIBS driftless::firmware_core driftless::sim_board
   LABELS firmware)
 
 driftless_add_gtest(firmware_end_to_end_tests
   SOURCES end_to_end_test.cpp
-  LIBS driftless::mavlink driftless::csv driftless::unit_config
+  LIBS driftless::recording driftless::unit_config
   LABELS firmware)
 target_compile_definitions(firmware_end_to_end_tests PRIVATE DRIFTLESS_EXE="$<TARGET_FILE:driftless>")
 add_dependencies(firmware_end_to_end_tests driftless)
@@ -20,5 +20,5 @@ add_dependencies(firmware_end_to_end_tests driftless)
 # Counting allocations replaces the global operator new: a binary of its own.
 driftless_add_gtest(firmware_loop_allocation_tests
   SOURCES loop_allocation_test.cpp
-  LIBS driftless::firmware_core driftless::sim_hal
+  LIBS driftless::firmware_core driftless::sim_board
   LABELS firmware)

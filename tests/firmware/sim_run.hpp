@@ -1,30 +1,30 @@
 #pragma once
-// Runs the real superloop on a simulated unit for firmware tests.
+// Runs the real superloop on a simulated unit for firmware tests, the unit composed by the one
+// simulated-board builder (simboard::SimBoard) from the same configuration the loop gets.
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 
 namespace driftless::test {
 
 struct SimRun : fw::SampleObserver {
-  sim::SimUnit unit;
   fw::UnitConfig config;
+  simboard::SimBoard board;
+  sim::SimUnit& unit;
   std::unique_ptr<fw::Superloop> loop;
   std::vector<fw::StreamSample> samples;
   std::vector<est::EstimatorOutput> outputs;
   bool keep_samples = false;
 
-  SimRun(const sim::SimUnitConfig& unit_config, const fw::UnitConfig& unit_settings, std::uint64_t seed, hal::ByteStream* link = nullptr)
-      : unit(unit_config, seed), config(unit_settings) {
-    fw::Board board;
-    board.i2c = &unit.i2c();
-    board.clock = &unit.clock();
-    board.data_ready = {&unit.data_ready(0), &unit.data_ready(1)};
-    board.link = link;
-    loop = std::make_unique<fw::Superloop>(board, config);
+  // `rewire`: wire the unit differently from `unit_settings` (see simboard::SimBoard).
+  SimRun(const sim::SimUnitConfig& unit_config, const fw::UnitConfig& unit_settings, std::uint64_t seed,
+         hal::ByteStream* link = nullptr, const std::function<void(sim::SimUnitConfig&)>& rewire = {})
+      : config(unit_settings), board(unit_config, unit_settings, seed, rewire), unit(board.unit()) {
+    loop = std::make_unique<fw::Superloop>(board.board(link), config);
     loop->set_observer(this);
   }
 
@@ -36,10 +36,7 @@ struct SimRun : fw::SampleObserver {
     if (!ok) last_error = error;
     return ok;
   }
-  void run_for(double seconds) {
-    const hal::TimeNs end = unit.clock().now() + hal::from_seconds(seconds);
-    while (unit.clock().now() < end) loop->iterate();
-  }
+  void run_for(double seconds) { board.run_until(*loop, unit.clock().now() + hal::from_seconds(seconds)); }
   void on_sample(const fw::StreamSample& s, const est::EstimatorOutput& out) override {
     if (!keep_samples) return;
     samples.push_back(s);

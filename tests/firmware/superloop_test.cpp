@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "driftless/estimator/schedule.hpp"
+#include "driftless/mavlink/dialect.hpp"
 #include "sim_run.hpp"
 
 namespace driftless::test {
@@ -110,10 +113,53 @@ TEST(FirmwareSuperloop, ASensorThatStopsAnsweringLeavesAFlaggedSingleSensorOutpu
   EXPECT_NEAR(static_cast<double>(run.outputs.size()), 30.0 * 200.0, 0.01 * 30.0 * 200.0);
 }
 
+// A unit that reads its FIFO without the temperature gives the estimator no temperature (NaN,
+// which the filters skip), not 0 °C, and the stream says the temperature is not fresh.
+TEST(FirmwareSuperloop, AMissingTemperatureIsNoTemperatureNotZeroDegrees) {
+  fw::UnitConfig config;
+  config.imu.fifo_temperature = false;
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), config, 4);
+  run.keep_samples = true;
+  ASSERT_TRUE(run.start()) << run.last_error;
+  run.run_for(2.0);
+  ASSERT_GT(run.samples.size(), 300u);
+  constexpr std::uint16_t kTempFresh = static_cast<std::uint16_t>(mav::DriftlessSampleFlags::temp1_fresh) |
+                                       static_cast<std::uint16_t>(mav::DriftlessSampleFlags::temp2_fresh);
+  for (const fw::StreamSample& s : run.samples) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      ASSERT_TRUE(std::isnan(s.input.temp_c[i])) << "sensor " << i + 1 << " at t=" << s.input.t_s << ": " << s.input.temp_c[i];
+      ASSERT_TRUE(std::isnan(s.temp_c[i])) << "sensor " << i + 1 << " at t=" << s.input.t_s;
+    }
+    ASSERT_EQ(s.sample_flags & kTempFresh, 0) << "t=" << s.input.t_s;
+  }
+  EXPECT_EQ(run.loop->estimator().gyro_filter().temperature_offset(0), 0.0);
+}
+
+// A servo command the PWM chip did not take is sent again on the next sample, not a dwell later.
+TEST(FirmwareSuperloop, AFailedServoCommandIsRetriedOnTheNextSample) {
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 3);
+  run.keep_samples = true;
+  ASSERT_TRUE(run.start()) << run.last_error;
+  const double dwell_s = run.config.estimator.schedule.dwell_s;
+  run.run_for(dwell_s - 0.2);  // just before the first move (servo 1)
+  run.unit.bus().inject_nack(run.config.servo.pca9685_address, 3);
+  run.run_for(1.0);
+  ASSERT_FALSE(run.samples.empty());
+  const double t0 = run.samples.front().input.t_s;
+  std::size_t move = 0;
+  while (move < run.samples.size() && run.samples[move].input.t_s - t0 < dwell_s) ++move;
+  ASSERT_GT(move, 0u);
+  ASSERT_LT(move + 20, run.samples.size());
+  EXPECT_EQ(run.loop->counters().servo_errors, 3u);
+  const double before = run.samples[move - 1].input.command_rad[0];
+  EXPECT_EQ(run.samples[move].input.command_rad[0], before) << "the first attempt was refused";
+  EXPECT_NE(run.samples[move + 5].input.command_rad[0], before) << "not retried within 5 samples";
+  EXPECT_NEAR(run.samples[move + 5].input.command_rad[0], -before, 0.01);
+}
+
 TEST(FirmwareSuperloop, MissingSensorIsAClearStartError) {
-  auto unit = SimRun::scenario("lab", sim::UnitPreset::ideal);
-  unit.imu_address = {0x68, 0x6A};  // nothing answers at 0x69
-  SimRun run(unit, fw::UnitConfig{}, 1);
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 1, nullptr,
+             [](sim::SimUnitConfig& unit) { unit.imu_address = {0x68, 0x6A}; });  // nothing answers at 0x69
   EXPECT_FALSE(run.start());
   EXPECT_NE(run.last_error.find("sensor 2"), std::string::npos) << run.last_error;
   EXPECT_NE(run.last_error.find("0x69"), std::string::npos) << run.last_error;

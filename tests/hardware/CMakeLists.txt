@@ -36,15 +36,11 @@ set_target_properties(hardware_kernel_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 
 find_program(DRIFTLESS_BASH bash)
 if(DRIFTLESS_BASH)
-  set(_firmware "")
-  if(TARGET driftless)
-    set(_firmware $<TARGET_FILE:driftless>)
-  endif()
   add_test(NAME HardwareKernelQemu
            COMMAND ${DRIFTLESS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/qemu/run_kernel_test.sh
                    --work ${CMAKE_BINARY_DIR}/kernel-test
                    --tests $<TARGET_FILE:hardware_kernel_tests>
                    --emulator $<TARGET_FILE:driftless-mcp2221-emulator>
-                   --firmware "${_firmware}")
+                   --firmware $<TARGET_FILE:driftless>)
   set_tests_properties(HardwareKernelQemu PROPERTIES LABELS kernel SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON)
 endif()

@@ -8,7 +8,7 @@ driftless_add_gtest(mavlink_tests
     test_parser_corruption.cpp
     test_tlog.cpp
     test_link_budget.cpp
-  LIBS driftless::mavlink
+  LIBS driftless::mavlink driftless::recording
   LABELS mavlink)
 target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -17,7 +17,7 @@ target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The fixture and the firmware start under the cross build's emulator, if any ('|'-separated words).
 list(JOIN driftless_test_launcher_words "|" node_test_launcher)
 add_executable(mavlink_node_fixture node_fixture_main.cpp)
-target_link_libraries(mavlink_node_fixture PRIVATE driftless::mavlink fmt::fmt)
+target_link_libraries(mavlink_node_fixture PRIVATE driftless::mavlink driftless::recording fmt::fmt)
 driftless_target_options(mavlink_node_fixture)
 set_target_properties(mavlink_node_fixture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 

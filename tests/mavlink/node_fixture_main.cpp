@@ -15,7 +15,7 @@
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 
 namespace {
 

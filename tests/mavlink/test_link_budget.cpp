@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <string>
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/link_budget.hpp"
@@ -41,16 +40,6 @@ TEST(MavlinkLinkBudget, FullSetAt200HzFits921600Baud) {
   // With the others kept, HIGHRES_IMU could still have (23040*0.9 - 19673) / 75 Hz.
   EXPECT_NEAR(max_rate_hz(streams, 1, 230400), (23040.0 * 0.9 - 19673.0) / 75.0, 1e-9);
   EXPECT_DOUBLE_EQ(max_rate_hz(streams, 0, 115200), 0.0);  // the others alone exceed 115200
-}
-
-TEST(MavlinkLinkBudget, DescriptionSaysWhatWouldFit) {
-  const std::array<Stream, 1> streams{{{&msg::DriftlessRawSample::info, 200.0}}};
-  const std::string text = describe_link_budget(streams, 115200);
-  EXPECT_NE(text.find("DRIFTLESS_RAW_SAMPLE"), std::string::npos) << text;
-  EXPECT_NE(text.find("does not fit"), std::string::npos) << text;
-  EXPECT_NE(text.find("up to 112.7 Hz"), std::string::npos) << text;
-  EXPECT_NE(text.find("204444 baud"), std::string::npos) << text;  // 18400 B/s * 10 / 0.9
-  EXPECT_NE(describe_link_budget(streams, 460800).find(": fits\n"), std::string::npos);
 }
 
 }  // namespace

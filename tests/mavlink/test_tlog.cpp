@@ -7,7 +7,7 @@
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 #include "mavlink_test_support.hpp"
 
 namespace driftless::mav {

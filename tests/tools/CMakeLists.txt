@@ -6,6 +6,7 @@ driftless_add_gtest(tools_tests
     recv_test.cpp
     replay_test.cpp
     report_test.cpp
+    command_line_test.cpp
   LIBS driftless::runfiles driftless::hal_posix driftless::unit_config
   LABELS tools)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -17,10 +18,10 @@ endif()
 target_compile_definitions(tools_tests PRIVATE
   DRIFTLESS_RECV_EXE="$<TARGET_FILE:driftless-recv>"
   DRIFTLESS_REPLAY_EXE="$<TARGET_FILE:driftless-replay>"
-  DRIFTLESS_REPORT_EXE="$<TARGET_FILE:driftless-report>")
-add_dependencies(tools_tests driftless-recv driftless-replay driftless-report)
-# Replay must reproduce the firmware bit for bit: run the real firmware program when it is built.
-if(TARGET driftless)
-  target_compile_definitions(tools_tests PRIVATE DRIFTLESS_FIRMWARE_EXE="$<TARGET_FILE:driftless>")
-  add_dependencies(tools_tests driftless)
-endif()
+  DRIFTLESS_REPORT_EXE="$<TARGET_FILE:driftless-report>"
+  DRIFTLESS_FIRMWARE_EXE="$<TARGET_FILE:driftless>"  # replay must reproduce the firmware bit for bit
+  DRIFTLESS_ALLAN_EXE="$<TARGET_FILE:driftless-allan>"
+  DRIFTLESS_CALIBRATE_EXE="$<TARGET_FILE:driftless-calibrate>"
+  DRIFTLESS_BENCH_EXE="$<TARGET_FILE:driftless-bench>")
+add_dependencies(tools_tests driftless-recv driftless-replay driftless-report driftless driftless-allan driftless-calibrate
+                 driftless-bench)

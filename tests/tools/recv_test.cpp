@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "driftless/hal/posix/serial_port.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 #include "driftless/runfiles/run_readers.hpp"
 #include "tools_test_support.hpp"
 

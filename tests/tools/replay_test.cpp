@@ -4,11 +4,11 @@
 
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/firmware/calibration_file.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 #include "driftless/runfiles/mavlink_rows.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 #include "driftless/runfiles/run_readers.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 #include "tools_test_support.hpp"
 
 namespace driftless::tools_test {
@@ -67,7 +67,6 @@ void expect_replay_matches_unit(const fs::path& out, const UnitMessages& unit) {
   }
 }
 
-#ifdef DRIFTLESS_FIRMWARE_EXE
 TEST(ToolsReplay, BitIdenticalToTheFirmwareOnItsOwnRecording) {
   const fs::path dir = scratch_dir();
   ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --scenario lab --uncalibrated --duration 60 --seed 3 --serial none --record " +
@@ -105,7 +104,6 @@ TEST(ToolsReplay, BitIdenticalToACalibratedFirmwareWithTheSameCalibration) {
   // Neither a calibration nor permission to run without one: refused.
   EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " " + quoted(dir / "X.tlog") + " --out " + quoted(dir / "none"), dir), 2);
 }
-#endif
 
 TEST(ToolsReplay, BitIdenticalOnASyntheticUnitStream) {
   const fs::path dir = scratch_dir();

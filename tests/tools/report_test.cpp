@@ -1,9 +1,9 @@
 // driftless-report builds every figure and the summary from a short run, with and without truth.
 #include <gtest/gtest.h>
 
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 #include "driftless/runfiles/mavlink_rows.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 #include "tools_test_support.hpp"
 
 namespace driftless::tools_test {

@@ -7,7 +7,7 @@
 #include "driftless/runfiles/mavlink_rows.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 #include "driftless/runfiles/run_readers.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 #include "driftless/runfiles/stream_rows.hpp"
 #include "tools_test_support.hpp"
 

@@ -14,5 +14,5 @@ target_link_libraries(driftless_allan PUBLIC driftless::csv)
 driftless_target_options(driftless_allan)
 
 add_executable(driftless-allan src/main.cpp)
-target_link_libraries(driftless-allan PRIVATE driftless::allan driftless::csv CLI11::CLI11)
+target_link_libraries(driftless-allan PRIVATE driftless::allan driftless::csv driftless::cli)
 driftless_target_options(driftless-allan)

@@ -17,6 +17,6 @@ target_link_libraries(driftless_calibration_fit PUBLIC driftless::runfiles drift
 driftless_target_options(driftless_calibration_fit)
 
 add_executable(driftless-calibrate src/main.cpp)
-target_link_libraries(driftless-calibrate PRIVATE driftless::calibration_fit CLI11::CLI11)
+target_link_libraries(driftless-calibrate PRIVATE driftless::calibration_fit driftless::cli)
 target_compile_definitions(driftless-calibrate PRIVATE DRIFTLESS_CALIBRATE_VERSION="${PROJECT_VERSION}")
 driftless_target_options(driftless-calibrate)

@@ -5,5 +5,5 @@ add_executable(driftless-recv
   src/run_recorder.cpp
   src/status_line.cpp
   src/receive_summary.cpp)
-target_link_libraries(driftless-recv PRIVATE driftless::runfiles driftless::hal_posix CLI11::CLI11)
+target_link_libraries(driftless-recv PRIVATE driftless::runfiles driftless::hal_posix driftless::cli)
 driftless_target_options(driftless-recv)

@@ -12,5 +12,5 @@ add_executable(driftless-report
   src/figure_coast.cpp
   src/summary.cpp)
 target_link_libraries(driftless-report PRIVATE
-  driftless::runfiles driftless::allan driftless::unit_config driftless::estimator CLI11::CLI11 fmt::fmt)
+  driftless::runfiles driftless::allan driftless::unit_config driftless::estimator driftless::cli fmt::fmt)
 driftless_target_options(driftless-report)

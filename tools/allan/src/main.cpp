@@ -1,7 +1,5 @@
 // driftless-allan: overlapping Allan deviation and IEEE 952 noise read-outs of recorded IMU
 // columns. Exit status: 0 success, 1 bad input, 2 bad command line, 3 plot not produced.
-#include <CLI/CLI.hpp>
-
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "driftless/allan/allan_plot.hpp"
 #include "driftless/allan/allan_report.hpp"
 #include "driftless/allan/sample_interval.hpp"
+#include "driftless/cli/cli.hpp"
 #include "driftless/csv/csv_reader.hpp"
 
 namespace {
@@ -22,9 +21,8 @@ namespace {
 using namespace driftless;
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 1;
-constexpr int kExitBadUsage = 2;
-constexpr int kExitNoPlot = 3;
+constexpr const char* kProgram = "driftless-allan";
+constexpr int kExitNoPlot = cli::kBadOutput;
 
 struct Settings {
   std::vector<std::string> files;
@@ -201,12 +199,7 @@ int run(const Settings& settings) {
   return draw_plot(settings, results);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Settings settings;
-  CLI::App app{"Overlapping Allan deviation of recorded IMU columns, with IEEE Std 952 read-outs (angle random "
-               "walk, bias instability, rate random walk), written as allan.csv, noise.csv and allan.png."};
+void describe_command_line(CLI::App& app, Settings& settings) {
   app.add_option("files", settings.files, "CSV files with a header row; several files are labelled file:column")
       ->required()
       ->check(CLI::ExistingFile);
@@ -239,18 +232,23 @@ int main(int argc, char** argv) {
       "  driftless-allan raw.csv corrected.csv --columns gyro_x,gyro_y,gyro_z --out allan_out\n"
       "  driftless-allan mpu.csv --columns gyro_x_dps,acc_x_g --scale deg,g --rate 99.317\n"
       "Exit status: 0 success, 1 bad input, 2 bad command line, 3 plot not produced (CSVs written).");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadUsage;
-  }
+}
+
+// CsvError and InputError name file, line and column.
+int run_or_stop(const Settings& settings) {
   try {
     return run(settings);
-  } catch (const std::exception& e) {  // CsvError and InputError name file, line and column
-    std::fprintf(stderr, "driftless-allan: error: %s\n", e.what());
+  } catch (const std::exception& e) {
+    throw cli::Stop{cli::kBadInput, std::string("error: ") + e.what()};
   }
-  return kExitBadInput;
+}
+
+}  // namespace
+
+constexpr const char* kDescription =
+    "Overlapping Allan deviation of recorded IMU columns, with IEEE Std 952 read-outs (angle random "
+    "walk, bias instability, rate random walk), written as allan.csv, noise.csv and allan.png.";
+
+int main(int argc, char** argv) {
+  return cli::run_main<Settings>(kProgram, kDescription, argc, argv, describe_command_line, run_or_stop);
 }

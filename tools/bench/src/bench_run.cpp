@@ -9,14 +9,15 @@
 
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "calibration_runs.hpp"
 #include "oracle_config.hpp"
+#include "truth_history.hpp"
 
 namespace driftless::bench {
 namespace {
 
-constexpr std::size_t kTruthRing = 16;
 constexpr int kNeesDecimation = 10;
 
 Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const Eigen::Vector3d& v) {
@@ -89,8 +90,7 @@ class Scorer final : public fw::SampleObserver {
 
   void attach(const fw::Superloop& loop) { loop_ = &loop; }
   void on_truth(const sim::TruthSample& t) {
-    truths_.push_back(t);
-    if (truths_.size() > kTruthRing) truths_.pop_front();
+    truths_.add(t);
     for (std::size_t k = 0; k < 2; ++k) {
       std::vector<CommandEvent>& list = events_[k];
       if (!list.empty() && !list.back().captured && t.t_s >= list.back().capture_at_abs_s) {
@@ -102,7 +102,12 @@ class Scorer final : public fw::SampleObserver {
 
   void on_sample(const fw::StreamSample& s, const est::EstimatorOutput& out) override {
     const double boot_s = hal::to_seconds(loop_->boot_time());
-    const sim::TruthSample& tr = nearest_truth(boot_s + s.input.t_s);
+    const sim::TruthSample* truth = nearest_truth(boot_s + s.input.t_s);
+    if (truth == nullptr) {  // no truth yet to score against
+      ++result_.unscored_samples;
+      return;
+    }
+    const sim::TruthSample& tr = *truth;
     const double t = s.input.t_s;
     if (spec_.single_imu) {
       score_single(s, out, tr);
@@ -123,13 +128,10 @@ class Scorer final : public fw::SampleObserver {
   }
 
  private:
-  const sim::TruthSample& nearest_truth(double abs_t) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < truths_.size(); ++i) {
-      if (std::abs(truths_[i].t_s - abs_t) < std::abs(truths_[best].t_s - abs_t)) best = i;
-    }
-    result_.max_truth_offset_s = std::max(result_.max_truth_offset_s, std::abs(truths_[best].t_s - abs_t));
-    return truths_[best];
+  const sim::TruthSample* nearest_truth(double abs_t) {
+    const sim::TruthSample* t = truths_.nearest(abs_t);
+    if (t != nullptr) result_.max_truth_offset_s = std::max(result_.max_truth_offset_s, std::abs(t->t_s - abs_t));
+    return t;
   }
 
   void score(Method m, double t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& omega,
@@ -238,7 +240,7 @@ class Scorer final : public fw::SampleObserver {
         CommandEvent& e = events_[k][item.event[k]];
         if (!e.captured && !flush) return;
         if (!e.captured) {
-          e.theta = truths_.back().theta_rad[k];
+          e.theta = (truths_.latest() != nullptr ? *truths_.latest() : item.truth).theta_rad[k];
           e.captured = true;
         }
         item.input.command_rad[k] = e.theta;
@@ -269,7 +271,7 @@ class Scorer final : public fw::SampleObserver {
   est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
   est::Geometry baseline_geometry_;
-  std::deque<sim::TruthSample> truths_;
+  TruthHistory truths_;
   std::array<std::vector<CommandEvent>, 2> events_;
   std::array<double, 2> last_command_{};
   std::deque<OracleItem> pending_;
@@ -288,35 +290,29 @@ RunResult run_case(const RunSpec& spec) {
   if (spec.calibration) est::apply_calibration(*spec.calibration, config.estimator);
   sim::SimUnitConfig unit_config = spec.scenario.unit;
   unit_config.unit_seed = spec.unit_seed;
-  sim::SimUnit unit(unit_config, spec.seed);
-  const sim::UnitCalibrationTruth unit_truth = unit.calibration_truth();
+  simboard::SimBoard sim(unit_config, config, spec.seed);
+  const sim::UnitCalibrationTruth unit_truth = sim.unit().calibration_truth();
   Scorer scorer(spec, config, unit_truth, result);
-  unit.set_truth_sink([&scorer](const sim::TruthSample& t) { scorer.on_truth(t); });
-  fw::Board board;
-  board.i2c = &unit.i2c();
-  board.clock = &unit.clock();
-  board.data_ready = {&unit.data_ready(0), &unit.data_ready(1)};
-  fw::Superloop loop(board, config);
+  sim.add_truth_sink([&scorer](const sim::TruthSample& t) { scorer.on_truth(t); });
+  fw::Superloop loop(sim.board(), config);
   scorer.attach(loop);
   loop.set_observer(&scorer);
   if (!loop.start(result.error)) return result;
   if (spec.single_imu) loop.set_rotation_enabled(false);
   // The fault script's times are sim-clock times; the scores are on the stream's time base.
   if (result.fault_at_s) *result.fault_at_s -= hal::to_seconds(loop.boot_time());
-  const sim::I2cDeviceStats imu1_start = unit.bus().stats(0x68), imu2_start = unit.bus().stats(0x69), pwm_start = unit.bus().stats(0x40);
+  const std::array<sim::I2cDeviceStats, 3> traffic_start = sim.chip_traffic();
   const std::uint64_t pairs_start = loop.counters().pairs;
-  const hal::TimeNs end = loop.boot_time() + hal::from_seconds(spec.duration_s);
-  while (unit.clock().now() < end) loop.iterate();
+  sim.run_until(loop, loop.boot_time() + hal::from_seconds(spec.duration_s));
   scorer.finish();
 
   result.pairs = loop.counters().pairs;
   result.pairing_drops = loop.pairer().unpaired_drops() + loop.pairer().overflow_drops();
   const double pairs = static_cast<double>(std::max<std::uint64_t>(1, loop.counters().pairs - pairs_start));
-  const std::array<std::pair<sim::I2cDeviceStats, std::uint8_t>, 3> devices{
-      {{imu1_start, std::uint8_t{0x68}}, {imu2_start, std::uint8_t{0x69}}, {pwm_start, std::uint8_t{0x40}}}};
+  const std::array<sim::I2cDeviceStats, 3> traffic_end = sim.chip_traffic();
   for (std::size_t d = 0; d < 3; ++d) {
-    const sim::I2cDeviceStats& now = unit.bus().stats(devices[d].second);
-    const sim::I2cDeviceStats& then = devices[d].first;
+    const sim::I2cDeviceStats& now = traffic_end[d];
+    const sim::I2cDeviceStats& then = traffic_start[d];
     result.i2c_bytes_per_sample[d] =
         static_cast<double>(now.bytes_read + now.bytes_written - then.bytes_read - then.bytes_written) / pairs;
     result.i2c_transactions_per_sample[d] = static_cast<double>(now.transactions - then.transactions) / pairs;

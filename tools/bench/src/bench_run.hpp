@@ -62,6 +62,7 @@ struct RunResult {
   std::uint64_t pairs = 0;
   std::uint64_t pairing_drops = 0;
   double max_truth_offset_s = 0.0;       // largest time between a sample and its matched truth
+  std::uint64_t unscored_samples = 0;    // samples that came before any truth to score them against
   std::array<double, 3> i2c_bytes_per_sample{};  // IMU 1, IMU 2, PWM chip
   std::array<double, 3> i2c_transactions_per_sample{};
   std::array<std::uint32_t, 3> gyro_filter_counts{};  // accepted, rejected, recoveries

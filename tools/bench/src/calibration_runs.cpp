@@ -10,6 +10,7 @@
 
 #include "driftless/calibrate/procedure_data.hpp"
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 #include "world_variants.hpp"
@@ -160,19 +161,14 @@ UnitCalibration calibrate_unit(sim::UnitPreset preset, const std::string& varian
     return out;
   }
   scenario->unit.unit_seed = unit_seed;
-  sim::SimUnit unit(scenario->unit, rig_run_seed);
-  fw::UnitConfig config;
-  fw::Board board;
-  board.i2c = &unit.i2c();
-  board.clock = &unit.clock();
-  board.data_ready = {&unit.data_ready(0), &unit.data_ready(1)};
-  fw::Superloop loop(board, config);
+  const fw::UnitConfig config;
+  simboard::SimBoard sim(scenario->unit, config, rig_run_seed);
+  fw::Superloop loop(sim.board(), config);
   RawRecorder recorder;
   recorder.recording.source = "calibration rig (in memory)";
   loop.set_observer(&recorder);
   if (!loop.start(out.error)) return out;
-  const hal::TimeNs end = loop.boot_time() + hal::from_seconds(scenario->default_duration_s);
-  while (unit.clock().now() < end) loop.iterate();
+  sim.run_until(loop, loop.boot_time() + hal::from_seconds(scenario->default_duration_s));
 
   cal::ProcedureSettings settings;
   settings.latitude_deg = scenario->unit.world.latitude_rad * 180.0 / 3.14159265358979323846;
@@ -184,7 +180,7 @@ UnitCalibration calibrate_unit(sim::UnitPreset preset, const std::string& varian
     return out;
   }
   out.calibration = out.fit.file.calibration;
-  out.check = check_fit(out.fit, truth_in_gauge(unit.world(), out.calibration));
+  out.check = check_fit(out.fit, truth_in_gauge(sim.unit().world(), out.calibration));
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }

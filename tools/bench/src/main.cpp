@@ -2,7 +2,6 @@
 // scenarios, presets and seeds asked for, scores the output against the truth, against an oracle
 // estimator on the same samples and against the baselines, and writes a markdown report, JSON and
 // Allan-deviation plots. A benchmark: it prints figures and never passes or fails on them.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 #include "bench_run.hpp"
 #include "bench_summary.hpp"
 #include "calibration_runs.hpp"
+#include "driftless/cli/cli.hpp"
 #include "world_variants.hpp"
 
 namespace {
@@ -39,10 +39,10 @@ std::vector<std::string> split(const std::string& text) {
 // The calibration-rig run of unit N has run seed N + this: the same unit, other noise.
 constexpr std::uint64_t kRigSeedOffset = 1'000'000;
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "driftless-bench: error: %s\n", message.c_str());
-  return 2;
-}
+constexpr const char* kProgram = "driftless-bench";
+
+// A refusal of what the command line asked for.
+cli::Stop bad_request(const std::string& message) { return cli::Stop{cli::kBadCommandLine, "error: " + message}; }
 
 // The scenario shortened by `scale`; a thermal ramp is compressed with it (so a short run still
 // sees the whole 20 → 45 °C), and a run with a fault always lasts 10 min past the fault.
@@ -53,10 +53,7 @@ sim::Scenario scaled_scenario(sim::Scenario s, double scale, double& duration_s)
   return s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Accuracy of the DriftLess estimator on the simulated unit against the truth, an oracle and baselines"};
+struct Settings {
   std::string scenarios = "lab,thermal,flight,shock";
   std::string presets = "datasheet,ideal";
   std::string variants = "none";
@@ -69,170 +66,230 @@ int main(int argc, char** argv) {
   bool no_single = false;
   bool no_plot = false;
   std::string out_dir = "bench-out";
-  app.add_option("--scenarios", scenarios, "comma-separated scenarios (lab, thermal, flight, shock, turntable)");
-  app.add_option("--presets", presets, "comma-separated sensor presets (datasheet, real_part, ideal)");
-  app.add_option("--variants", variants, "comma-separated error-source experiments (none, no_g_sensitivity, ...)");
-  app.add_option("--calibration", calibrations,
+  std::string command;  // as typed, for the report
+  std::vector<std::string> modes;
+
+  bool want_fit() const { return std::find(modes.begin(), modes.end(), "fit") != modes.end(); }
+};
+
+void describe_command_line(CLI::App& app, Settings& s) {
+  app.add_option("--scenarios", s.scenarios, "comma-separated scenarios (lab, thermal, flight, shock, turntable)");
+  app.add_option("--presets", s.presets, "comma-separated sensor presets (datasheet, real_part, ideal)");
+  app.add_option("--variants", s.variants, "comma-separated error-source experiments (none, no_g_sensitivity, ...)");
+  app.add_option("--calibration", s.calibrations,
                  "comma-separated: none (uncalibrated firmware), fit (calibrated from a calibration-rig run of the same unit)");
-  app.add_option("--seeds", seeds, "seeds per case")->check(CLI::Range(1, 1000));
-  app.add_option("--first-seed", first_seed, "the first seed; the others follow it");
-  app.add_option("--duration-scale", scale, "fraction of each scenario's default duration")->check(CLI::Range(0.01, 10.0));
-  app.add_option("--converged-after", converged_after_s, "seconds after start from which residuals and NEES count")
+  app.add_option("--seeds", s.seeds, "seeds per case")->check(CLI::Range(1, 1000));
+  app.add_option("--first-seed", s.first_seed, "the first seed; the others follow it");
+  app.add_option("--duration-scale", s.scale, "fraction of each scenario's default duration")->check(CLI::Range(0.01, 10.0));
+  app.add_option("--converged-after", s.converged_after_s, "seconds after start from which residuals and NEES count")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--jobs", jobs, "runs in parallel")->check(CLI::Range(1, 64));
-  app.add_flag("--no-single", no_single, "skip the single-IMU baseline runs");
-  app.add_flag("--no-plot", no_plot, "do not draw the Allan-deviation plots");
-  app.add_option("--out", out_dir, "folder for bench.md, bench.json and the plots");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--jobs", s.jobs, "runs in parallel")->check(CLI::Range(1, 64));
+  app.add_flag("--no-single", s.no_single, "skip the single-IMU baseline runs");
+  app.add_flag("--no-plot", s.no_plot, "do not draw the Allan-deviation plots");
+  app.add_option("--out", s.out_dir, "folder for bench.md, bench.json and the plots");
+}
 
-  std::string command = "driftless-bench";
-  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+void check_modes(Settings& s) {
+  s.modes = split(s.calibrations);
+  for (const std::string& m : s.modes)
+    if (m != "none" && m != "fit") throw bad_request("unknown --calibration '" + m + "'; choose none and/or fit");
+}
 
-  const std::vector<std::string> modes = split(calibrations);
-  for (const std::string& m : modes)
-    if (m != "none" && m != "fit") return fail("unknown --calibration '" + m + "'; choose none and/or fit");
-  const bool want_fit = std::find(modes.begin(), modes.end(), "fit") != modes.end();
-
-  // One calibration per unit (preset × seed), fitted from a rig run with its own noise.
-  struct UnitKey {
-    std::string preset;
-    std::string variant;
-    std::uint64_t seed;
+// Runs work(i) for i in [0, count) on `jobs` threads.
+template <typename Work>
+void parallel_for(std::size_t count, int jobs, Work&& work) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) work(i);
   };
-  std::vector<UnitKey> unit_keys;
-  if (want_fit) {
-    for (const std::string& preset_name : split(presets))
-      for (const std::string& variant : split(variants))
-        for (int k = 0; k < seeds; ++k) unit_keys.push_back({preset_name, variant, first_seed + static_cast<std::uint64_t>(k)});
-  }
-  std::vector<bench::UnitCalibration> unit_calibrations(unit_keys.size());
-  const auto find_calibration = [&](const std::string& preset_name, const std::string& variant,
-                                    std::uint64_t seed) -> const bench::UnitCalibration& {
-    for (std::size_t i = 0; i < unit_keys.size(); ++i)
-      if (unit_keys[i].preset == preset_name && unit_keys[i].variant == variant && unit_keys[i].seed == seed)
-        return unit_calibrations[i];
-    throw std::logic_error("no calibration for " + preset_name + " " + variant);
-  };
-  {
-    std::atomic<std::size_t> next{0};
-    std::mutex print_mutex;
-    const auto worker = [&] {
-      for (std::size_t i = next++; i < unit_keys.size(); i = next++) {
-        const auto preset = sim::preset_by_name(unit_keys[i].preset);
-        if (!preset) continue;
-        unit_calibrations[i] =
-            bench::calibrate_unit(*preset, unit_keys[i].variant, unit_keys[i].seed, unit_keys[i].seed + kRigSeedOffset);
-        const std::lock_guard lock(print_mutex);
-        std::fprintf(stderr, "[calibration %zu/%zu] %s %s unit %llu: %.1f s wall%s%s\n", i + 1, unit_keys.size(),
-                     unit_keys[i].preset.c_str(), unit_keys[i].variant.c_str(),
-                     static_cast<unsigned long long>(unit_keys[i].seed), unit_calibrations[i].wall_s,
-                     unit_calibrations[i].error.empty() ? "" : " ERROR: ", unit_calibrations[i].error.c_str());
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    for (const auto& c : unit_calibrations)
-      if (!c.error.empty()) return fail(c.error);
-  }
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
 
-  // Every case (scenario × preset × variant × calibration) and its runs.
+// One calibration per unit (preset × variant × seed), fitted from a rig run with its own noise.
+struct UnitKey {
+  std::string preset;
+  std::string variant;
+  std::uint64_t seed;
+};
+
+struct UnitCalibrations {
+  std::vector<UnitKey> keys;
+  std::vector<bench::UnitCalibration> results;
+
+  const bench::UnitCalibration& of(const std::string& preset, const std::string& variant, std::uint64_t seed) const {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i].preset == preset && keys[i].variant == variant && keys[i].seed == seed) return results[i];
+    throw std::logic_error("no calibration for " + preset + " " + variant);
+  }
+};
+
+UnitCalibrations calibrate_units(const Settings& s) {
+  UnitCalibrations units;
+  if (!s.want_fit()) return units;
+  for (const std::string& preset_name : split(s.presets))
+    for (const std::string& variant : split(s.variants))
+      for (int k = 0; k < s.seeds; ++k) units.keys.push_back({preset_name, variant, s.first_seed + static_cast<std::uint64_t>(k)});
+  units.results.resize(units.keys.size());
+  std::mutex print_mutex;
+  parallel_for(units.keys.size(), s.jobs, [&](std::size_t i) {
+    const UnitKey& key = units.keys[i];
+    const auto preset = sim::preset_by_name(key.preset);
+    if (!preset) return;
+    bench::UnitCalibration& c = units.results[i];
+    c = bench::calibrate_unit(*preset, key.variant, key.seed, key.seed + kRigSeedOffset);
+    const std::lock_guard lock(print_mutex);
+    std::fprintf(stderr, "[calibration %zu/%zu] %s %s unit %llu: %.1f s wall%s%s\n", i + 1, units.keys.size(), key.preset.c_str(),
+                 key.variant.c_str(), static_cast<unsigned long long>(key.seed), c.wall_s, c.error.empty() ? "" : " ERROR: ",
+                 c.error.c_str());
+  });
+  for (const auto& c : units.results)
+    if (!c.error.empty()) throw bad_request(c.error);
+  return units;
+}
+
+// Every case (scenario × preset × variant × calibration) and its runs.
+struct Plan {
   struct Case {
     std::vector<std::size_t> runs;
   };
   std::vector<bench::RunSpec> specs;
   std::vector<Case> cases;
-  for (const std::string& scenario_name : split(scenarios)) {
-    for (const std::string& preset_name : split(presets)) {
+};
+
+sim::Scenario varied_scenario(const std::string& scenario_name, sim::UnitPreset preset, const std::string& variant) {
+  auto scenario = sim::make_scenario(scenario_name, preset);
+  if (!scenario) throw bad_request("unknown scenario '" + scenario_name + "'");
+  if (!bench::apply_variant(variant, scenario->unit.world)) {
+    std::string known;
+    for (const auto& v : bench::world_variants()) known += fmt::format(" {} ({})\n", v.key, v.description);
+    throw bad_request("unknown variant '" + variant + "'; known:\n" + known);
+  }
+  return *scenario;
+}
+
+Plan plan_runs(const Settings& s, const UnitCalibrations& units) {
+  Plan plan;
+  for (const std::string& scenario_name : split(s.scenarios)) {
+    for (const std::string& preset_name : split(s.presets)) {
       const auto preset = sim::preset_by_name(preset_name);
-      if (!preset || *preset == sim::UnitPreset::perfect) return fail("unknown or noiseless preset '" + preset_name + "'");
-      for (const std::string& variant : split(variants)) {
-        for (const std::string& mode : modes) {
-          auto scenario = sim::make_scenario(scenario_name, *preset);
-          if (!scenario) return fail("unknown scenario '" + scenario_name + "'");
-          if (!bench::apply_variant(variant, scenario->unit.world)) {
-            std::string known;
-            for (const auto& v : bench::world_variants()) known += fmt::format(" {} ({})\n", v.key, v.description);
-            return fail("unknown variant '" + variant + "'; known:\n" + known);
-          }
-          Case c;
+      if (!preset || *preset == sim::UnitPreset::perfect) throw bad_request("unknown or noiseless preset '" + preset_name + "'");
+      for (const std::string& variant : split(s.variants)) {
+        for (const std::string& mode : s.modes) {
+          Plan::Case c;
           double duration_s = 0.0;
-          const sim::Scenario scaled = scaled_scenario(*scenario, scale, duration_s);
-          for (int k = 0; k < seeds; ++k) {
+          const sim::Scenario scaled = scaled_scenario(varied_scenario(scenario_name, *preset, variant), s.scale, duration_s);
+          for (int k = 0; k < s.seeds; ++k) {
             for (const bool single : {false, true}) {
               // The single-IMU baseline does not depend on the firmware's calibration: run it once.
-              if (single && (no_single || variant != "none" || mode != modes.front())) continue;
+              if (single && (s.no_single || variant != "none" || mode != s.modes.front())) continue;
               bench::RunSpec spec;
               spec.scenario = scaled;
               spec.preset = preset_name;
               spec.variant = variant;
-              spec.seed = first_seed + static_cast<std::uint64_t>(k);
+              spec.seed = s.first_seed + static_cast<std::uint64_t>(k);
               spec.unit_seed = spec.seed;
               spec.calibration_mode = mode;
-              if (mode == "fit") spec.calibration = find_calibration(preset_name, variant, spec.seed).calibration;
+              if (mode == "fit") spec.calibration = units.of(preset_name, variant, spec.seed).calibration;
               spec.duration_s = duration_s;
-              spec.converged_after_s = converged_after_s;
+              spec.converged_after_s = s.converged_after_s;
               spec.single_imu = single;
-              spec.keep_allan_series = k == 0 && variant == "none" && !no_plot;
-              c.runs.push_back(specs.size());
-              specs.push_back(spec);
+              spec.keep_allan_series = k == 0 && variant == "none" && !s.no_plot;
+              c.runs.push_back(plan.specs.size());
+              plan.specs.push_back(spec);
             }
           }
-          cases.push_back(c);
+          plan.cases.push_back(c);
         }
       }
     }
   }
+  return plan;
+}
 
-  std::filesystem::create_directories(out_dir);
-  std::vector<bench::RunResult> results(specs.size());
-  std::atomic<std::size_t> next{0};
+std::vector<bench::RunResult> run_all(const Settings& s, const Plan& plan) {
+  std::vector<bench::RunResult> results(plan.specs.size());
   std::mutex print_mutex;
   std::size_t done = 0;
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < specs.size(); i = next++) {
-      results[i] = bench::run_case(specs[i]);
-      const std::lock_guard lock(print_mutex);
-      ++done;
-      std::fprintf(stderr, "[%zu/%zu] %s %s %s %s seed %llu%s: %.1f s wall%s%s\n", done, specs.size(), specs[i].scenario.name.c_str(),
-                   specs[i].preset.c_str(), specs[i].variant.c_str(), specs[i].calibration_mode.c_str(),
-                   static_cast<unsigned long long>(specs[i].seed),
-                   specs[i].single_imu ? " (single IMU)" : "", results[i].wall_s, results[i].error.empty() ? "" : " ERROR: ",
-                   results[i].error.c_str());
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  parallel_for(plan.specs.size(), s.jobs, [&](std::size_t i) {
+    const bench::RunSpec& spec = plan.specs[i];
+    results[i] = bench::run_case(spec);
+    const std::lock_guard lock(print_mutex);
+    ++done;
+    std::fprintf(stderr, "[%zu/%zu] %s %s %s %s seed %llu%s: %.1f s wall%s%s\n", done, plan.specs.size(), spec.scenario.name.c_str(),
+                 spec.preset.c_str(), spec.variant.c_str(), spec.calibration_mode.c_str(), static_cast<unsigned long long>(spec.seed),
+                 spec.single_imu ? " (single IMU)" : "", results[i].wall_s, results[i].error.empty() ? "" : " ERROR: ",
+                 results[i].error.c_str());
+  });
   for (const auto& r : results) {
-    if (!r.error.empty()) return fail("a run could not start: " + r.error);
+    if (!r.error.empty()) throw cli::Stop{cli::kBadInput, "error: a run could not start: " + r.error};
+    if (r.unscored_samples > 0) {
+      cli::report(kProgram, fmt::format("warning: {} {} seed {}: {} samples came before any truth and are not scored",
+                                        r.spec.scenario.name, r.spec.preset, r.spec.seed, r.unscored_samples));
+    }
   }
+  return results;
+}
 
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw cli::Stop{cli::kBadOutput, "error: " + path.string() + ": cannot write"};
+}
+
+int write_report(const Settings& s, const UnitCalibrations& units, const Plan& plan, const std::vector<bench::RunResult>& results) {
   bench::ReportHeader header;
-  header.command = command;
-  header.seeds = seeds == 1 ? fmt::format("{}", first_seed) : fmt::format("{}–{}", first_seed, first_seed + static_cast<std::uint64_t>(seeds) - 1);
-  header.duration_scale = scale;
-  if (want_fit) header.calibration_section = bench::fit_check_markdown(unit_calibrations, kRigSeedOffset);
+  header.command = s.command;
+  header.seeds = s.seeds == 1 ? fmt::format("{}", s.first_seed)
+                              : fmt::format("{}–{}", s.first_seed, s.first_seed + static_cast<std::uint64_t>(s.seeds) - 1);
+  header.duration_scale = s.scale;
+  if (s.want_fit()) header.calibration_section = bench::fit_check_markdown(units.results, kRigSeedOffset);
   std::vector<bench::CaseSummary> summaries;
-  for (const Case& c : cases) {
+  for (const Plan::Case& c : plan.cases) {
     std::vector<bench::RunResult> runs;
     for (std::size_t i : c.runs) runs.push_back(results[i]);
     summaries.push_back(bench::summarize(runs));
     header.total_wall_s += summaries.back().wall_s;
-    if (!no_plot) {
-      std::string error;
-      const auto png = bench::write_allan_plot(runs, out_dir, error);
-      if (png.empty()) {
-        std::fprintf(stderr, "driftless-bench: no plot for %s %s: %s\n", summaries.back().scenario.c_str(), summaries.back().preset.c_str(),
-                     error.c_str());
-      } else {
-        std::fprintf(stderr, "driftless-bench: wrote %s\n", png.c_str());
-      }
+    if (s.no_plot) continue;
+    std::string error;
+    const auto png = bench::write_allan_plot(runs, s.out_dir, error);
+    if (png.empty()) {
+      std::fprintf(stderr, "driftless-bench: no plot for %s %s: %s\n", summaries.back().scenario.c_str(), summaries.back().preset.c_str(),
+                   error.c_str());
+    } else {
+      std::fprintf(stderr, "driftless-bench: wrote %s\n", png.c_str());
     }
   }
   const std::string markdown = bench::markdown_report(header, summaries);
-  std::ofstream(std::filesystem::path(out_dir) / "bench.md") << markdown;
-  std::ofstream(std::filesystem::path(out_dir) / "bench.json") << bench::json_report(header, summaries);
+  write_file(std::filesystem::path(s.out_dir) / "bench.md", markdown);
+  write_file(std::filesystem::path(s.out_dir) / "bench.json", bench::json_report(header, summaries));
   std::fputs(markdown.c_str(), stdout);
-  return 0;
+  return cli::kSuccess;
+}
+
+int benchmark(Settings& s) {
+  check_modes(s);
+  const UnitCalibrations units = calibrate_units(s);
+  const Plan plan = plan_runs(s, units);
+  std::error_code ec;
+  std::filesystem::create_directories(s.out_dir, ec);
+  if (ec) throw cli::Stop{cli::kBadOutput, "error: " + s.out_dir + ": cannot create the output folder: " + ec.message()};
+  const std::vector<bench::RunResult> results = run_all(s, plan);
+  return write_report(s, units, plan, results);
+}
+
+}  // namespace
+
+constexpr const char* kDescription =
+    "Accuracy of the DriftLess estimator on the simulated unit against the truth, an oracle and baselines";
+
+int main(int argc, char** argv) {
+  const auto benchmark_as_typed = [argc, argv](Settings& s) {
+    s.command = "driftless-bench";
+    for (int i = 1; i < argc; ++i) s.command += std::string(" ") + argv[i];
+    return benchmark(s);
+  };
+  return cli::run_main<Settings>(kProgram, kDescription, argc, argv, describe_command_line, benchmark_as_typed);
 }

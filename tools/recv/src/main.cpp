@@ -3,8 +3,6 @@
 // 3 output could not be written.
 #include <sys/stat.h>
 
-#include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "driftless/cli/cli.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 #include "port_receiver.hpp"
@@ -24,8 +23,7 @@ namespace {
 using namespace driftless;
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 1;
-constexpr int kExitBadOutput = 3;
+constexpr const char* kProgram = "driftless-recv";
 
 struct Settings {
   std::string source;
@@ -46,11 +44,7 @@ std::uint64_t unix_time_us() {
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Receive the driftless unit's MAVLink stream: show it live, record it as CSV and/or tlog."};
-  Settings s;
+void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("SOURCE", s.source, "serial port or pseudo-terminal (/dev/ttyUSB0, /dev/pts/3), or a recorded file "
                                      "(.tlog, or a raw byte capture)")
       ->required();
@@ -68,73 +62,95 @@ int main(int argc, char** argv) {
       "  driftless-recv run1/stream.tlog --out run1-again\n"
       "The live status line (stderr, terminals only) shows frame rate, CRC errors, sequence gaps and the\n"
       "current bias estimates in deg/h and mg; a summary of everything dropped is printed at the end.");
-  CLI11_PARSE(app, argc, argv);
+}
 
+void check_source(const Settings& s) {
+  if (!is_port(s.source) && !fs::is_regular_file(s.source))
+    throw cli::Stop{cli::kBadInput, s.source + ": no such serial port or file"};
+}
+
+void open_outputs(const Settings& s, std::optional<recv::RunRecorder>& recorder) {
   std::optional<fs::path> out_dir;
   std::optional<fs::path> tlog_path;
   if (!s.out_dir.empty()) out_dir = s.out_dir;
   if (!s.tlog.empty()) tlog_path = s.tlog;
-
-  if (!is_port(s.source) && !fs::is_regular_file(s.source)) {
-    std::fprintf(stderr, "driftless-recv: %s: no such serial port or file\n", s.source.c_str());
-    return kExitBadInput;
-  }
-
-  std::optional<recv::RunRecorder> recorder;
   try {
     recorder.emplace(out_dir, tlog_path);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "driftless-recv: %s\n", e.what());
-    return kExitBadOutput;
+    throw cli::Stop{cli::kBadOutput, e.what()};
   }
+}
 
-  recv::StatusLine status;
+struct Reception {
   mav::ParserStats stats;
   std::string end_reason;
   std::vector<std::string> warnings;
-  try {
-    if (is_port(s.source)) {
-      recv::PortOptions port{s.source, s.baud, s.duration_s, s.idle_timeout_s};
-      recv::PortResult r = recv::receive_from_port(port, *recorder, status);
-      if (r.error) {
-        status.close();
-        std::fprintf(stderr, "driftless-recv: %s\n", r.error->c_str());
-        return kExitBadInput;
-      }
-      stats = r.stats;
-      end_reason = r.end_reason;
-    } else {
-      mav::ParserStats running{};
-      const run::RecordingRead r = run::read_recording(s.source, [&](const mav::Frame& frame, std::uint64_t stamp_us) {
-        recorder->on_frame(frame, stamp_us != 0 ? stamp_us : unix_time_us());
-        ++running.frames_ok;
-        status.update(running, recorder->rows());
-      });
-      stats = r.stats;
-      warnings = r.warnings;
-      end_reason = std::string("end of ") + (r.format == run::RecordingFormat::tlog ? "tlog (" + std::to_string(r.records) + " records)"
-                                                                                    : "raw byte capture");
-    }
-    status.update(stats, recorder->rows(), true);
+};
+
+Reception receive_from_port(const Settings& s, recv::RunRecorder& recorder, recv::StatusLine& status) {
+  recv::PortOptions port{s.source, s.baud, s.duration_s, s.idle_timeout_s};
+  recv::PortResult r = recv::receive_from_port(port, recorder, status);
+  if (r.error) {
     status.close();
-    recorder->finish();
+    throw cli::Stop{cli::kBadInput, *r.error};
+  }
+  return {r.stats, r.end_reason, {}};
+}
+
+Reception receive_from_file(const Settings& s, recv::RunRecorder& recorder, recv::StatusLine& status) {
+  mav::ParserStats running{};
+  const run::RecordingRead r = run::read_recording(s.source, [&](const mav::Frame& frame, std::uint64_t stamp_us) {
+    recorder.on_frame(frame, stamp_us != 0 ? stamp_us : unix_time_us());
+    ++running.frames_ok;
+    status.update(running, recorder.rows());
+  });
+  return {r.stats,
+          std::string("end of ") + (r.format == run::RecordingFormat::tlog ? "tlog (" + std::to_string(r.records) + " records)"
+                                                                           : "raw byte capture"),
+          r.warnings};
+}
+
+// Receives the whole stream into the recorder; a write failure is bad output, a read failure bad input.
+Reception receive(const Settings& s, recv::RunRecorder& recorder) {
+  recv::StatusLine status;
+  try {
+    Reception r = is_port(s.source) ? receive_from_port(s, recorder, status) : receive_from_file(s, recorder, status);
+    status.update(r.stats, recorder.rows(), true);
+    status.close();
+    recorder.finish();
+    return r;
   } catch (const csv::CsvError& e) {
     status.close();
-    std::fprintf(stderr, "driftless-recv: %s\n", e.what());
-    return kExitBadOutput;
+    throw cli::Stop{cli::kBadOutput, e.what()};
   } catch (const std::runtime_error& e) {
     status.close();
-    std::fprintf(stderr, "driftless-recv: %s\n", e.what());
-    return kExitBadInput;
+    throw cli::Stop{cli::kBadInput, e.what()};
   }
+}
 
-  std::printf("driftless-recv: %s: %s\n", s.source.c_str(), end_reason.c_str());
-  std::printf("%s", recv::receive_summary(stats, recorder->rows().counts()).c_str());
-  std::printf("written:\n%s", recorder->written_text().c_str());
-  for (const auto& w : warnings) std::fprintf(stderr, "driftless-recv: warning: %s\n", w.c_str());
-  if (stats.frames_ok == 0) {
-    std::fprintf(stderr, "driftless-recv: %s: no MAVLink 2 frame of the driftless dialect was received\n", s.source.c_str());
-    return kExitBadInput;
-  }
-  return 0;
+int report_reception(const Settings& s, const Reception& r, const recv::RunRecorder& recorder) {
+  std::printf("driftless-recv: %s: %s\n", s.source.c_str(), r.end_reason.c_str());
+  std::printf("%s", recv::receive_summary(r.stats, recorder.rows().counts()).c_str());
+  std::printf("written:\n%s", recorder.written_text().c_str());
+  for (const auto& w : r.warnings) cli::report(kProgram, "warning: " + w);
+  if (r.stats.frames_ok == 0)
+    throw cli::Stop{cli::kBadInput, s.source + ": no MAVLink 2 frame of the driftless dialect was received"};
+  return cli::kSuccess;
+}
+
+int receive_stream(const Settings& s) {
+  check_source(s);
+  std::optional<recv::RunRecorder> recorder;
+  open_outputs(s, recorder);
+  const Reception reception = receive(s, *recorder);
+  return report_reception(s, reception, *recorder);
+}
+
+}  // namespace
+
+constexpr const char* kDescription =
+    "Receive the driftless unit's MAVLink stream: show it live, record it as CSV and/or tlog.";
+
+int main(int argc, char** argv) {
+  return cli::run_main<Settings>(kProgram, kDescription, argc, argv, describe_command_line, receive_stream);
 }

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "driftless/mavlink/frame.hpp"
-#include "driftless/mavlink/tlog.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/tlog.hpp"
+#include "driftless/recording/run_writers.hpp"
 #include "driftless/runfiles/stream_rows.hpp"
 
 namespace driftless::recv {

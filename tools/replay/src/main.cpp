@@ -1,8 +1,6 @@
 // driftless-replay: run the firmware's estimator offline on recorded raw samples and write
 // corrected.csv and bias.csv, bit-identical to what the unit computed from the same samples.
 // Exit status: 0 success, 1 bad input, 2 bad command line, 3 output could not be written.
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "driftless/cli/cli.hpp"
+#include "driftless/cli/unit_config_step.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/estimator/estimator_config.hpp"
 #include "driftless/firmware/calibration_file.hpp"
@@ -22,9 +22,7 @@ namespace {
 using namespace driftless;
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 1;
-constexpr int kExitBadUsage = 2;
-constexpr int kExitBadOutput = 3;
+constexpr const char* kProgram = "driftless-replay";
 
 struct Settings {
   std::string input;
@@ -37,20 +35,6 @@ struct Settings {
   bool skip_bad_rows = false;
 };
 
-// The unit's configuration: the file the firmware used, or the firmware's built-in defaults.
-std::optional<fw::UnitConfig> load_config(const Settings& s) {
-  fw::ConfigLoad load;
-  if (s.config_file.empty()) {
-    load.config = fw::UnitConfig{};
-    load.issues = fw::validate_unit_config(*load.config, "built-in defaults");
-  } else {
-    load = fw::load_config_file(s.config_file);
-  }
-  for (const auto& issue : load.issues) std::fprintf(stderr, "driftless-replay: %s\n", fw::format_issue(issue).c_str());
-  if (!load.issues.empty() || !load.config) return std::nullopt;
-  return load.config;
-}
-
 int bias_decimation(const fw::UnitConfig& config) {
   return std::max(1, static_cast<int>(std::lround(config.estimator.sample_rate_hz / config.link.bias_rate_hz)));
 }
@@ -59,11 +43,7 @@ void print_vector(const char* label, const Eigen::Vector3d& v, double scale, con
   std::printf("  %-22s %+12.3f %+12.3f %+12.3f  %s\n", label, v.x() * scale, v.y() * scale, v.z() * scale, unit);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Replay recorded raw samples through the unit's estimator, offline."};
-  Settings s;
+void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("INPUT", s.input, "a tlog holding DRIFTLESS_RAW_SAMPLE messages, or a raw.csv table")
       ->required()
       ->check(CLI::ExistingFile);
@@ -83,65 +63,62 @@ int main(int argc, char** argv) {
       "  driftless-replay run1/raw.csv --uncalibrated --settle-s 1.5 --out settle-1.5\n"
       "raw.csv columns: t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2\n"
       "(rad, rad/s, m/s^2 in each sensor's frame, degC).");
-  CLI11_PARSE(app, argc, argv);
+}
 
-  std::optional<fw::UnitConfig> config = load_config(s);
-  if (!config) return kExitBadUsage;
-  const fw::CalibrationChoice calibration = fw::choose_calibration(*config, s.calibration_file, s.uncalibrated);
-  for (const std::string& e : calibration.errors) std::fprintf(stderr, "driftless-replay: %s\n", e.c_str());
-  if (!calibration.ok) return kExitBadUsage;
+// The unit's configuration (the file the firmware used, or its built-in defaults), the
+// calibration it ran with and the command line's --settle-s.
+fw::UnitConfig replay_config(const Settings& s) {
+  fw::UnitConfig config = cli::unit_config_or_stop(kProgram, s.config_file);
+  const fw::CalibrationChoice calibration = fw::choose_calibration(config, s.calibration_file, s.uncalibrated);
+  for (const std::string& e : calibration.errors) cli::report(kProgram, e);
+  if (!calibration.ok) throw cli::Stop{cli::kBadCommandLine, ""};
   std::printf("driftless-replay: %s\n", calibration.description.c_str());
   if (s.settle_s) {
-    config->estimator.schedule.settle_s = *s.settle_s;
+    config.estimator.schedule.settle_s = *s.settle_s;
     bool bad = false;
-    for (const est::ConfigError& e : est::validate(config->estimator)) {
+    for (const est::ConfigError& e : est::validate(config.estimator)) {
       std::fprintf(stderr, "driftless-replay: --settle-s %g: %s: %s\n", *s.settle_s, e.field.c_str(), e.message.c_str());
       bad = true;
     }
-    if (bad) return kExitBadUsage;
+    if (bad) throw cli::Stop{cli::kBadCommandLine, ""};
   }
-  const int bias_every = s.bias_every.value_or(bias_decimation(*config));
+  return config;
+}
 
+void create_output_folder(const Settings& s) {
   std::error_code ec;
   fs::create_directories(s.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "driftless-replay: %s: cannot create the output folder: %s\n", s.out_dir.c_str(), ec.message().c_str());
-    return kExitBadOutput;
-  }
+  if (ec) throw cli::Stop{cli::kBadOutput, s.out_dir + ": cannot create the output folder: " + ec.message()};
+}
 
-  const replay::InputKind kind = replay::detect_input_kind(s.input);
-  std::optional<replay::ReplayRun> replay_run;
+// Feeds every recorded sample through the estimator into the output files.
+replay::InputReport replay_samples(const Settings& s, replay::InputKind kind, replay::ReplayRun& replay_run) {
+  const auto on_sample = [&replay_run](const run::RawRow& row, std::uint64_t index) { replay_run.step(row, index); };
   replay::InputReport report;
-  try {
-    replay_run.emplace(config->estimator, bias_every, s.out_dir, kind == replay::InputKind::recording);
-  } catch (const csv::CsvError& e) {
-    std::fprintf(stderr, "driftless-replay: %s\n", e.what());
-    return kExitBadOutput;
-  }
-  const auto on_sample = [&replay_run](const run::RawRow& row, std::uint64_t index) { replay_run->step(row, index); };
   try {
     report = kind == replay::InputKind::csv ? replay::read_csv_samples(s.input, s.skip_bad_rows, on_sample)
                                             : replay::read_recording_samples(s.input, on_sample);
   } catch (const std::runtime_error& e) {
     // Input errors name their file, line and column. (Write failures surface at finish().)
-    std::fprintf(stderr, "driftless-replay: %s\n", e.what());
-    return kExitBadInput;
+    throw cli::Stop{cli::kBadInput, e.what()};
   }
   try {
-    replay_run->finish();
+    replay_run.finish();
   } catch (const csv::CsvError& e) {
-    std::fprintf(stderr, "driftless-replay: %s\n", e.what());
-    return kExitBadOutput;
+    throw cli::Stop{cli::kBadOutput, e.what()};
   }
+  return report;
+}
 
-  for (const auto& w : report.warnings) std::fprintf(stderr, "driftless-replay: warning: %s\n", w.c_str());
-  if (report.unit_calibration_id && *report.unit_calibration_id != config->estimator.calibration_id) {
+void report_input(const Settings& s, const replay::InputReport& report, const fw::UnitConfig& config, std::uint64_t samples) {
+  for (const auto& w : report.warnings) cli::report(kProgram, "warning: " + w);
+  if (report.unit_calibration_id && *report.unit_calibration_id != config.estimator.calibration_id) {
     // A deliberate comparison is a legitimate use, so this warns rather than stops.
     std::fprintf(stderr,
                  "driftless-replay: warning: the unit ran with calibration %s, this replay with %s: the output is not "
                  "the unit's (pass the calibration file it ran with for a bit-identical replay)\n",
                  *report.unit_calibration_id == 0 ? "none" : fw::format_calibration_id(*report.unit_calibration_id).c_str(),
-                 config->estimator.calibration_id == 0 ? "none" : fw::format_calibration_id(config->estimator.calibration_id).c_str());
+                 config.estimator.calibration_id == 0 ? "none" : fw::format_calibration_id(config.estimator.calibration_id).c_str());
   }
   if (report.skipped.count > 0) {
     std::fprintf(stderr, "driftless-replay: skipped %zu bad rows (--skip-bad-rows):\n", report.skipped.count);
@@ -154,28 +131,54 @@ int main(int argc, char** argv) {
                  "from there on the replay is not the unit's computation\n",
                  static_cast<unsigned long long>(report.missing_samples), report.first_gap_t_s.value_or(0.0));
   }
-  if (replay_run->samples() == 0) {
-    std::fprintf(stderr, "driftless-replay: %s: no raw samples (DRIFTLESS_RAW_SAMPLE messages or CSV rows)\n", s.input.c_str());
-    return kExitBadInput;
-  }
+  if (samples == 0)
+    throw cli::Stop{cli::kBadInput, s.input + ": no raw samples (DRIFTLESS_RAW_SAMPLE messages or CSV rows)"};
+}
 
-  const auto& estimator = replay_run->estimator();
+void print_result(const Settings& s, replay::InputKind kind, const replay::ReplayRun& replay_run, const fw::UnitConfig& config,
+                  int bias_every) {
+  const auto& estimator = replay_run.estimator();
   constexpr double kDegPerHour = 180.0 / 3.14159265358979323846 * 3600.0;
   constexpr double kMilliG = 1000.0 / 9.80665;
   std::printf("driftless-replay: %s: %llu samples, t = %.3f .. %.3f s, settle_s %g, bias row every %d samples\n",
-              s.input.c_str(), static_cast<unsigned long long>(replay_run->samples()), replay_run->first_t_s().value_or(0.0),
-              replay_run->last_t_s(), config->estimator.schedule.settle_s, bias_every);
+              s.input.c_str(), static_cast<unsigned long long>(replay_run.samples()), replay_run.first_t_s().value_or(0.0),
+              replay_run.last_t_s(), config.estimator.schedule.settle_s, bias_every);
   std::printf("final bias estimates (each in its sensor's frame):\n");
   print_vector("gyro 1", estimator.gyro_filter().bias(0), kDegPerHour, "deg/h");
   print_vector("gyro 2", estimator.gyro_filter().bias(1), kDegPerHour, "deg/h");
   print_vector("accel 1", estimator.accel_filter().bias(0), kMilliG, "mg");
   print_vector("accel 2", estimator.accel_filter().bias(1), kMilliG, "mg");
   std::printf("written:\n  %s (%llu rows)\n  %s (%zu rows)\n", (fs::path(s.out_dir) / run::kCorrectedFile).string().c_str(),
-              static_cast<unsigned long long>(replay_run->samples()), (fs::path(s.out_dir) / run::kBiasFile).string().c_str(),
-              replay_run->bias_rows());
+              static_cast<unsigned long long>(replay_run.samples()), (fs::path(s.out_dir) / run::kBiasFile).string().c_str(),
+              replay_run.bias_rows());
   if (kind == replay::InputKind::recording) {
     std::printf("  %s (%llu rows)\n", (fs::path(s.out_dir) / run::kRawFile).string().c_str(),
-                static_cast<unsigned long long>(replay_run->samples()));
+                static_cast<unsigned long long>(replay_run.samples()));
   }
-  return 0;
+}
+
+int replay_recording(const Settings& s) {
+  const fw::UnitConfig config = replay_config(s);
+  const int bias_every = s.bias_every.value_or(bias_decimation(config));
+  create_output_folder(s);
+  const replay::InputKind kind = replay::detect_input_kind(s.input);
+  std::optional<replay::ReplayRun> replay_run;
+  try {
+    replay_run.emplace(config.estimator, bias_every, s.out_dir, kind == replay::InputKind::recording);
+  } catch (const csv::CsvError& e) {
+    throw cli::Stop{cli::kBadOutput, e.what()};
+  }
+  const replay::InputReport report = replay_samples(s, kind, *replay_run);
+  report_input(s, report, config, replay_run->samples());
+  print_result(s, kind, *replay_run, config, bias_every);
+  return cli::kSuccess;
+}
+
+}  // namespace
+
+constexpr const char* kDescription =
+    "Replay recorded raw samples through the unit's estimator, offline.";
+
+int main(int argc, char** argv) {
+  return cli::run_main<Settings>(kProgram, kDescription, argc, argv, describe_command_line, replay_recording);
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "driftless/runfiles/run_readers.hpp"
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::replay {
 

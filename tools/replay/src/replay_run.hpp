@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "driftless/estimator/estimator.hpp"
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 
 namespace driftless::replay {
 

@@ -6,7 +6,7 @@
 
 #include "driftless/mavlink/crc.hpp"
 #include "driftless/mavlink/message_info.hpp"
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 
 namespace driftless::run {
 namespace {

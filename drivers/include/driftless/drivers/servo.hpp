@@ -31,6 +31,8 @@ enum class ServoStatus : std::uint8_t {
 };
 
 std::string_view to_string(ServoStatus status);
+// Whether a set_angle() with this status moved the output: ok, or clamped to the travel limit.
+constexpr bool command_applied(ServoStatus status) { return status == ServoStatus::ok || status == ServoStatus::clamped; }
 
 ServoStatus validate(const ServoCalibration& calibration);
 // Pure mappings; pulse_for_angle clamps to the travel limits first.

@@ -5,6 +5,7 @@
 // both sensors are settled, then combine the corrected signals. No heap, no I/O.
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "driftless/estimator/bias_filter.hpp"
 #include "driftless/estimator/estimator_config.hpp"
@@ -21,7 +22,7 @@ struct DualImuSampleT {
   std::array<Vec3T<Scalar>, kSensorCount> accel_mps2{Vec3T<Scalar>::Zero(), Vec3T<Scalar>::Zero()};
   // Die temperature of each sensor, °C; NaN when the sample carries none (the filters then keep
   // the last ΔT). Used only by filters with temperature coefficients.
-  std::array<Scalar, kSensorCount> temp_c{};
+  std::array<Scalar, kSensorCount> temp_c{std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
 };
 
 // Bits of EstimatorOutput::flags; the stream and the CSV files carry them unchanged.

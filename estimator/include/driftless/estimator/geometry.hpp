@@ -29,8 +29,8 @@ struct Geometry {
   std::array<std::optional<EndpointCalibration>, kSensorCount> endpoints{};  // empty: nominal
 };
 
-// Rot(u, θ) · M for a unit axis u: Rodrigues' formula written out, so float and double builds
-// evaluate the same expression.
+// Rot(u, θ), the rotation by θ about the unit axis u (right-hand rule; no mounting: sensor_to_body
+// applies M): Rodrigues' formula written out, so float and double builds evaluate the same expression.
 template <typename Scalar>
 Mat3T<Scalar> rotation_about(const Vec3T<Scalar>& unit_axis, Scalar angle_rad);
 

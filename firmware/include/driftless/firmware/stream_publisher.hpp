@@ -2,15 +2,17 @@
 // Turns each estimator step into MAVLink frames on the transmit queue: HIGHRES_IMU with the
 // combined corrected output, DRIFTLESS_RAW_SAMPLE with both sensors' inputs (enough to replay the
 // estimator offline), DRIFTLESS_BIAS at its rate, DRIFTLESS_STATUS and HEARTBEAT at theirs.
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
-#include <string>
 
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/firmware/loop_counters.hpp"
 #include "driftless/firmware/tx_queue.hpp"
 #include "driftless/firmware/unit_config.hpp"
 #include "driftless/mavlink/encoder.hpp"
+#include "driftless/mavlink/link_budget.hpp"
 
 namespace driftless::fw {
 
@@ -20,7 +22,8 @@ struct StreamSample {
   std::uint64_t time_usec = 0;
   std::uint32_t sample_seq = 0;
   est::DualImuSample input;
-  std::array<float, 2> temp_c{};
+  // As DRIFTLESS_RAW_SAMPLE carries them; NaN where the sensor gave no temperature.
+  std::array<float, 2> temp_c{std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
   std::uint16_t sample_flags = 0;
 };
 
@@ -43,13 +46,14 @@ struct StreamRates {
   int bias_decimation = 20;    // 0: off
 };
 
-// The worst-case link load of a configuration, and whether it fits the baud rate.
-struct LinkCheck {
-  bool fits = true;
-  std::string report;  // one line per stream and the verdict
-};
-LinkCheck check_link_budget(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud);
 StreamRates stream_rates_from(const UnitConfig& config);
+
+// The unit's five streams at these rates, as the link budget counts them.
+using UnitStreams = std::array<mav::Stream, 5>;
+UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz);
+// Whether the streams fit the baud rate at their worst case. Heap-free: the loop asks it for every
+// rate command from the laptop.
+bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud);
 
 // Sees every frame as it is encoded, whether or not the link takes it (a recorder).
 class FrameSink {

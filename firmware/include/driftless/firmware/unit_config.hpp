@@ -18,6 +18,9 @@ struct ImuSettings {
   int accel_range_g = 4;
   int dlpf_cfg = 3;          // 42 Hz gyro bandwidth at a 200 Hz output rate
   ImuReadMode read_mode = ImuReadMode::fifo;
+  // FIFO records with the die temperature (14 bytes) or without (12, less bus traffic; the
+  // temperature states then see no temperature and keep ΔT = 0).
+  bool fifo_temperature = true;
 };
 
 struct ServoSettings {

@@ -81,6 +81,7 @@ class SimUnit {
   // Tests, benchmarks and the truth writer.
   VirtualClock& virtual_clock() { return clock_; }
   SimI2cBus& bus() { return bus_; }
+  const SimI2cBus& bus() const { return bus_; }
   Mpu6050Model& imu(int sensor);
   Pca9685Model& pwm() { return pwm_; }
   World& world() { return *world_; }

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::cal {
 

@@ -6,7 +6,7 @@
 
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/mavlink/dialect.hpp"
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
 

@@ -10,7 +10,7 @@
 
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/csv/csv_reader.hpp"
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
 

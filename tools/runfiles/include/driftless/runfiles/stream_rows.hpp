@@ -11,7 +11,7 @@
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/frame.hpp"
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
 

@@ -1,11 +1,10 @@
 #pragma once
 // Does a set of message streams fit a serial link? Frames are counted at their full, untruncated
 // length (the worst case, as zero truncation depends on the data) and bytes at 10 bits each
-// (8N1: start bit, 8 data bits, stop bit).
+// (8N1: start bit, 8 data bits, stop bit). Heap-free: the unit asks it on every rate command.
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <string>
 
 #include "driftless/mavlink/message_info.hpp"
 
@@ -40,8 +39,7 @@ struct LinkBudget {
 [[nodiscard]] double max_rate_hz(std::span<const Stream> streams, std::size_t index, std::uint32_t baud_rate,
                                  double max_utilisation = 0.9);
 
-// One line per stream and a verdict that says what would fit, e.g. for refusing a configuration.
-[[nodiscard]] std::string describe_link_budget(std::span<const Stream> streams, std::uint32_t baud_rate,
-                                               double max_utilisation = 0.9);
+// Worst-case bytes per second of one stream.
+[[nodiscard]] double stream_bytes_per_s(const Stream& stream);
 
 }  // namespace driftless::mav

@@ -1,4 +1,4 @@
-#include "driftless/runfiles/run_writers.hpp"
+#include "driftless/recording/run_writers.hpp"
 
 #include <vector>
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "driftless/csv/csv_writer.hpp"
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
 

@@ -1,4 +1,4 @@
-#include "driftless/runfiles/run_rows.hpp"
+#include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
 namespace {

@@ -1,4 +1,4 @@
-#include "driftless/mavlink/tlog.hpp"
+#include "driftless/recording/tlog.hpp"
 
 #include <array>
 #include <istream>

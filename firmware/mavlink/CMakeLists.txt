@@ -1,4 +1,6 @@
-# MAVLink v2 wire protocol and the driftless dialect, shared by the firmware and the laptop tools.
+# MAVLink v2 wire protocol and the driftless dialect: CRC, frames, encoder, parser with resync and
+# the link budget. Heap-free and free of I/O, so the unit runs it as it is; the laptop tools read
+# the stream with the same code.
 #
 # driftless_mavgen (a host program) reads docs/mavlink/driftless.xml with expat and writes the
 # dialect header at build time. The XML we publish includes the full common.xml; our build
@@ -35,12 +37,10 @@ add_custom_command(
 add_library(driftless_mavlink
   src/encoder.cpp
   src/parser.cpp
-  src/tlog.cpp
   src/link_budget.cpp
   ${DRIFTLESS_MAVLINK_DIALECT_HEADER})
 add_library(driftless::mavlink ALIAS driftless_mavlink)
 target_include_directories(driftless_mavlink PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${DRIFTLESS_MAVLINK_GENERATED_DIR})
-target_link_libraries(driftless_mavlink PRIVATE fmt::fmt)
 driftless_target_options(driftless_mavlink)

@@ -1,0 +1,35 @@
+#include "command_line.hpp"
+
+#include "driftless/cli/cli.hpp"
+#include "driftless/sim_hal/scenarios.hpp"
+
+namespace driftless::app {
+
+void describe_command_line(CLI::App& cli, Options& o) {
+  cli.footer(
+      "Examples:\n"
+      "  driftless --scenario lab --duration 600 --uncalibrated --record run.tlog --truth truth.csv\n"
+      "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog   # then driftless-calibrate cal.tlog\n"
+      "  driftless --scenario lab --calibration calibration.toml\n"
+      "  driftless --serial pty          # then: driftless-recv /dev/pts/N --out run/\n"
+      "  driftless --hal linux --config /etc/driftless/driftless.toml --serial /dev/ttyS0");
+  cli.add_option("--hal", o.hal, "sim (default), linux (i2c-dev, libgpiod, sysfs PWM) or mcp2221 (USB bridge)")
+      ->check(CLI::IsMember({"sim", "linux", "mcp2221"}));
+  cli.add_option("--config", o.config_path, "unit configuration file (TOML); built-in defaults when absent");
+  cli.add_option("--scenario", o.scenario, "simulated situation: " + cli::join(sim::scenario_names()));
+  cli.add_option("--preset", o.preset, "simulated sensor grade: " + cli::join(sim::preset_names()));
+  cli.add_option("--duration", o.duration_s, "seconds of unit time (simulated: the scenario's length; hardware: forever)");
+  cli.add_option("--seed", o.seed, "seed of the simulated unit (same seed, same bytes)");
+  cli.add_option("--unit-seed", o.unit_seed,
+                 "simulated unit only: draw the unit's fixed errors from this seed and the noise from --seed, so a "
+                 "calibration run and a later run are the same unit (default: both from --seed)");
+  cli.add_option("--serial", o.serial, "none, pty (creates one and prints its path) or a serial device");
+  cli.add_option("--baud", o.baud, "serial baud rate (overrides link.baud)");
+  cli.add_option("--record", o.record_path, "write the stream as a MAVLink tlog");
+  cli.add_option("--truth", o.truth_path, "simulated unit only: write the ground truth CSV");
+  cli.add_option("--calibration", o.calibration_path, "calibration file from driftless-calibrate (overrides [calibration] file)");
+  cli.add_flag("--uncalibrated", o.uncalibrated, "run without a calibration on purpose (nominal scale, g-sensitivity, end points)");
+  cli.add_flag("--quiet", o.quiet, "no progress line");
+}
+
+}  // namespace driftless::app

@@ -1,0 +1,82 @@
+#include "setup_steps.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "driftless/cli/cli.hpp"
+#include "driftless/cli/unit_config_step.hpp"
+#include "driftless/firmware/link_report.hpp"
+#include "driftless/firmware/stream_publisher.hpp"
+
+namespace driftless::app {
+namespace {
+
+constexpr const char* kProgram = "driftless";
+constexpr int kPacedWriteTimeoutMs = 5000;
+
+}  // namespace
+
+fw::UnitConfig load_unit_config(const Options& o) {
+  fw::UnitConfig config = cli::unit_config_or_stop(kProgram, o.config_path);
+  if (o.baud != 0) config.link.baud = o.baud;
+  return config;
+}
+
+fw::CalibrationChoice apply_calibration(const Options& o, fw::UnitConfig& config) {
+  fw::CalibrationChoice calibration = fw::choose_calibration(config, o.calibration_path, o.uncalibrated);
+  if (!calibration.ok) {
+    for (std::size_t i = 0; i + 1 < calibration.errors.size(); ++i) std::fprintf(stderr, "%s\n", calibration.errors[i].c_str());
+    throw cli::Stop{cli::kBadCommandLine, calibration.errors.back()};
+  }
+  return calibration;
+}
+
+std::optional<sim::Scenario> choose_scenario(Options& o) {
+  if (!o.simulated()) {
+    if (!o.truth_path.empty()) throw cli::Stop{cli::kBadCommandLine, "--truth exists only for the simulated unit (--hal sim)"};
+    if (o.unit_seed) throw cli::Stop{cli::kBadCommandLine, "--unit-seed exists only for the simulated unit (--hal sim)"};
+    return std::nullopt;
+  }
+  const auto preset = sim::preset_by_name(o.preset);
+  if (!preset)
+    throw cli::Stop{cli::kBadCommandLine, "unknown --preset '" + o.preset + "'; choose one of " + cli::join(sim::preset_names())};
+  std::optional<sim::Scenario> scenario = sim::make_scenario(o.scenario, *preset);
+  if (!scenario)
+    throw cli::Stop{cli::kBadCommandLine,
+                    "unknown --scenario '" + o.scenario + "'; choose one of " + cli::join(sim::scenario_names())};
+  if (o.duration_s < 0.0) o.duration_s = scenario->default_duration_s;
+  if (o.duration_s == 0.0) throw cli::Stop{cli::kBadCommandLine, "--duration must be positive for the simulated unit"};
+  scenario->unit.unit_seed = o.unit_seed;
+  return scenario;
+}
+
+Link open_link(const Options& o, const fw::UnitConfig& config) {
+  Link link;
+  if (o.serial == "none") return link;
+  const fw::StreamRates rates = fw::stream_rates_from(config);
+  if (!fw::link_fits(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz, config.link.baud)) {
+    const fw::UnitStreams streams = fw::unit_streams(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz);
+    throw cli::Stop{cli::kBadCommandLine,
+                    fmt::format("the stream does not fit {} baud:\n{}Lower link.highres_decimation / link.raw_decimation / "
+                                "link.bias_rate_hz, or raise --baud.",
+                                config.link.baud, fw::describe_link_budget(streams, static_cast<std::uint32_t>(config.link.baud)))};
+  }
+  std::string error;
+  link.port_ = o.serial == "pty" ? hal::posix::SerialPort::open_pty(error)
+                                 : hal::posix::SerialPort::open_device(o.serial, config.link.baud, error);
+  if (!link.port_) throw cli::Stop{cli::kBadCommandLine, error};
+  if (o.serial == "pty") {
+    std::printf("serial: pty %s\n", link.port_->slave_path().c_str());
+    std::fflush(stdout);
+  }
+  if (o.simulated()) {
+    link.paced_ = std::make_unique<PacedStream>(*link.port_, kPacedWriteTimeoutMs);
+    link.stream_ = link.paced_.get();
+  } else {
+    link.stream_ = link.port_.get();
+  }
+  return link;
+}
+
+}  // namespace driftless::app

@@ -1,0 +1,45 @@
+# A laptop without libgpiod and hidapi can build the simulation and the tools: with pkg-config
+# seeing none of their .pc files, -DDRIFTLESS_WITH_HARDWARE=OFF configures, defines no hardware
+# backend and no hardware test, while ON stops and names what is missing (no folder is skipped
+# silently). Run as: cmake -DSOURCE_DIR=... -DWORK_DIR=... -P configure_without_hardware.cmake
+set(ENV{PKG_CONFIG_LIBDIR} "${WORK_DIR}/no-pkgconfig")
+set(ENV{PKG_CONFIG_PATH} "")
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}/no-pkgconfig")
+
+function(configure name hardware result_var output_var)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/${name}" -DDRIFTLESS_WITH_HARDWARE=${hardware}
+            -DDRIFTLESS_BUILD_BENCHMARKS=OFF
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(${result_var} ${result} PARENT_SCOPE)
+  set(${output_var} "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+configure(off OFF off_result off_output)
+if(NOT off_result EQUAL 0)
+  message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=OFF did not configure without libgpiod and hidapi:\n${off_output}")
+endif()
+file(READ "${WORK_DIR}/off/Makefile" makefile)
+foreach(target driftless_hal_linux driftless_hal_mcp2221 hardware_tests)
+  string(FIND "${makefile}" "${target}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=OFF still defines ${target}")
+  endif()
+endforeach()
+foreach(target driftless driftless-recv driftless-bench)
+  string(FIND "${makefile}" "\n${target}:" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=OFF lost the target ${target}")
+  endif()
+endforeach()
+
+configure(on ON on_result on_output)
+if(on_result EQUAL 0)
+  message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=ON configured without libgpiod: the backends were skipped silently")
+endif()
+string(FIND "${on_output}" "libgpiod" named)
+if(named EQUAL -1)
+  message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=ON failed without naming libgpiod:\n${on_output}")
+endif()
+message(STATUS "OFF configures without libgpiod and hidapi; ON refuses and names libgpiod")
