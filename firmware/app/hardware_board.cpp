@@ -16,6 +16,8 @@ namespace driftless::app {
 
 HardwareBoard::~HardwareBoard() = default;
 
+bool hardware_backends_built() { return true; }
+
 namespace {
 
 constexpr std::uint8_t kWhoAmIRegister = 0x75;

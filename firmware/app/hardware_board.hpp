@@ -20,6 +20,9 @@ class HardwareBoard {
   virtual std::string describe() const = 0;
 };
 
+// Whether this build has the hardware backends (DRIFTLESS_WITH_HARDWARE).
+bool hardware_backends_built();
+
 // `hal` is "linux" or "mcp2221". On failure returns null and `error` says what to check.
 std::unique_ptr<HardwareBoard> open_hardware_board(const std::string& hal, const fw::UnitConfig& config,
                                                    std::string& error);

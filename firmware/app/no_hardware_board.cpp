@@ -6,6 +6,8 @@ namespace driftless::app {
 
 HardwareBoard::~HardwareBoard() = default;
 
+bool hardware_backends_built() { return false; }
+
 std::unique_ptr<HardwareBoard> open_hardware_board(const std::string& hal, const fw::UnitConfig&, std::string& error) {
   error = "this build has no hardware backends (--hal " + hal +
           "): it was configured with -DDRIFTLESS_WITH_HARDWARE=OFF; install libgpiod-dev and libhidapi-dev and configure with "

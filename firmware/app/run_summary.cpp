@@ -40,7 +40,7 @@ void OutputAverager::on_sample(const fw::StreamSample& sample, const est::Estima
 }
 
 std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, const OutputAverager& averager,
-                           const TruthWindow* sim) {
+                           const TruthWindow* truth_window) {
   const auto& c = loop.counters();
   std::string out;
   out += fmt::format("driftless: {}: {:.1f} s of unit time in {:.1f} s wall", facts.title, facts.unit_seconds, facts.wall_seconds);
@@ -68,7 +68,7 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
                      g.accepted_updates(), g.rejected_updates(), g.recoveries(), a.accepted_updates(), a.rejected_updates(),
                      a.recoveries(), loop.commands().counters().applied, loop.commands().counters().refused);
   const std::optional<sim::TruthSample> none;
-  const auto& truth = sim != nullptr ? sim->latest() : none;
+  const auto& truth = truth_window != nullptr ? truth_window->latest() : none;
   if (truth) {
     out += "  bias at the end, each sensor's own frame (truth = turn-on + in-run + temperature + g-sensitivity):\n";
     out += "                      truth           estimate       ±1σ     error\n";
@@ -77,9 +77,9 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
   }
   bias_rows(out, "gyro ", g, truth, true);
   bias_rows(out, "accel", a, truth, false);
-  if (sim != nullptr && averager.count() > 0) {
-    const Eigen::Vector3d gyro_residual = (averager.mean_gyro() - sim->mean_rate()) * kDphPerRadps;
-    const Eigen::Vector3d accel_residual = (averager.mean_accel() - sim->mean_force()) * kMgPerMps2;
+  if (truth_window != nullptr && averager.count() > 0) {
+    const Eigen::Vector3d gyro_residual = (averager.mean_gyro() - truth_window->mean_rate()) * kDphPerRadps;
+    const Eigen::Vector3d accel_residual = (averager.mean_accel() - truth_window->mean_force()) * kMgPerMps2;
     out += fmt::format("  corrected output minus truth, mean over the second half: gyro {:+.2f} {:+.2f} {:+.2f} °/h, "
                        "accel {:+.3f} {:+.3f} {:+.3f} mg\n",
                        gyro_residual.x(), gyro_residual.y(), gyro_residual.z(), accel_residual.x(), accel_residual.y(),

@@ -45,7 +45,8 @@ Unit open_unit(const Options& o, const std::optional<sim::Scenario>& scenario, c
   }
   std::string error;
   unit.hardware_ = open_hardware_board(o.hal, config, error);
-  if (!unit.hardware_) throw cli::Stop{cli::kBadInput, error};
+  // A build without the backends refuses the option (2); hardware that does not answer is bad input (1).
+  if (!unit.hardware_) throw cli::Stop{hardware_backends_built() ? cli::kBadInput : cli::kBadCommandLine, error};
   std::fprintf(stderr, "driftless: %s\n", unit.hardware_->describe().c_str());
   unit.clock_ = unit.hardware_->board().clock;
   return unit;

@@ -5,6 +5,7 @@
 #include "driftless/mavlink/frame.hpp"
 
 namespace driftless::mav {
+
 double stream_bytes_per_s(const Stream& stream) {
   if (stream.message == nullptr || stream.rate_hz <= 0.0) return 0.0;
   return static_cast<double>(worst_case_frame_bytes(*stream.message)) * stream.rate_hz;

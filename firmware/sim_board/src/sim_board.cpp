@@ -28,7 +28,7 @@ sim::SimUnitConfig composed(const sim::SimUnitConfig& unit, const fw::UnitConfig
 
 SimBoard::SimBoard(const sim::SimUnitConfig& unit, const fw::UnitConfig& config, std::uint64_t seed,
                    const std::function<void(sim::SimUnitConfig&)>& rewire)
-    : config_(config), unit_(composed(unit, config, rewire), seed) {}
+    : unit_(composed(unit, config, rewire), seed) {}
 
 fw::Board SimBoard::board(hal::ByteStream* link) {
   fw::Board b;

@@ -223,7 +223,7 @@ std::vector<bench::RunResult> run_all(const Settings& s, const Plan& plan) {
                  results[i].error.c_str());
   });
   for (const auto& r : results) {
-    if (!r.error.empty()) throw cli::Stop{cli::kBadInput, "error: a run could not start: " + r.error};
+    if (!r.error.empty()) throw cli::Stop{cli::kBadCommandLine, "error: a run could not start: " + r.error};
     if (r.unscored_samples > 0) {
       cli::report(kProgram, fmt::format("warning: {} {} seed {}: {} samples came before any truth and are not scored",
                                         r.spec.scenario.name, r.spec.preset, r.spec.seed, r.unscored_samples));

@@ -55,7 +55,6 @@ class SimBoard {
   void run_until(fw::Superloop& loop, hal::TimeNs end);
 
  private:
-  fw::UnitConfig config_;
   sim::SimUnit unit_;
   std::vector<TruthSink> sinks_;
 };
