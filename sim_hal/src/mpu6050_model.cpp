@@ -225,10 +225,18 @@ void Mpu6050Model::update_clocking(hal::TimeNs t) {
   const bool should_run = (pwr & bit::SLEEP) == 0 && (pwr & bit::CLKSEL_MASK) != bit::CLKSEL_STOP;
   const bool was_eight_khz = eight_khz_;
   configure_filters();
+  const double period_ns = 1e9 / internal_rate_hz();
+  // On the common grid the first tick is the first grid instant at or after `start`.
+  const auto start_on_grid = [&](hal::TimeNs start) {
+    tick_origin_ = 0;
+    tick_index_ = static_cast<std::int64_t>(std::ceil(static_cast<double>(start) / period_ns));
+    next_tick_ = static_cast<hal::TimeNs>(std::llround(static_cast<double>(tick_index_) * period_ns));
+  };
   if (should_run && !running_) {
     tick_origin_ = t + config_.startup_time;
     tick_index_ = 0;
     next_tick_ = tick_origin_;
+    if (config_.sample_grid_from_zero) start_on_grid(t + config_.startup_time);
     ticks_since_output_ = 0;
     accel_subsamples_ = 0;
     accel_sum_.setZero();
@@ -237,12 +245,13 @@ void Mpu6050Model::update_clocking(hal::TimeNs t) {
     tick_origin_ = t;
     tick_index_ = 0;
     next_tick_ = t;
+    if (config_.sample_grid_from_zero) start_on_grid(t);
     accel_subsamples_ = 0;
     accel_sum_.setZero();
   }
   running_ = should_run;
   if (!running_) next_tick_ = kNever;
-  tick_period_ns_ = 1e9 / internal_rate_hz();
+  tick_period_ns_ = period_ns;
 }
 
 hal::TimeNs Mpu6050Model::next_event_time() const { return std::min(next_tick_, pulse_end_); }
@@ -268,14 +277,20 @@ void Mpu6050Model::tick(hal::TimeNs t) {
   // keeps the white-noise density right for the longer accel interval.
   accel_sum_ += analog.accel_mps2;
   const int accel_ratio = eight_khz_ ? 8 : 1;
-  if (++accel_subsamples_ >= accel_ratio) {
+  ++accel_subsamples_;
+  const bool accel_due = config_.sample_grid_from_zero ? (tick_index_ + 1) % accel_ratio == 0
+                                                       : accel_subsamples_ >= accel_ratio;
+  if (accel_due) {
     accel_mps2_ = accel_dlpf_.step(accel_sum_ / static_cast<double>(accel_subsamples_));
     accel_sum_.setZero();
     accel_subsamples_ = 0;
     have_accel_ = true;
   }
   if ((bank_.get(reg::PWR_MGMT_1) & bit::TEMP_DIS) == 0) temp_c_ = analog.temp_c;
-  if (++ticks_since_output_ > bank_.get(reg::SMPLRT_DIV)) {
+  const std::int64_t divider = 1 + static_cast<std::int64_t>(bank_.get(reg::SMPLRT_DIV));
+  const bool output_due = config_.sample_grid_from_zero ? tick_index_ % divider == 0
+                                                        : ++ticks_since_output_ > bank_.get(reg::SMPLRT_DIV);
+  if (output_due) {
     ticks_since_output_ = 0;
     if (have_accel_) output_sample(t);
   }

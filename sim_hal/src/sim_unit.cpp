@@ -47,12 +47,16 @@ std::vector<TruthSample> TruthRing::drain() {
 // ---- SimUnit --------------------------------------------------------------------------------
 
 std::array<double, 2> SimUnit::chip_clock_errors(const SimUnitConfig& config, std::uint64_t seed) {
-  if (config.clock_frequency_error) return *config.clock_frequency_error;
-  if (config.identical_chip_clocks) return {0.0, 0.0};
-  Rng rng(config.unit_seed.value_or(seed), kChipClockStream);
-  const double first = rng.symmetric(config.max_clock_error);
-  const double second = rng.symmetric(config.max_clock_error);
-  return {first, second};
+  std::array<double, 2> errors{0.0, 0.0};
+  if (config.clock_frequency_error) {
+    errors = *config.clock_frequency_error;
+  } else if (!config.identical_chip_clocks) {
+    Rng rng(config.unit_seed.value_or(seed), kChipClockStream);
+    errors[0] = rng.symmetric(config.max_clock_error);
+    errors[1] = rng.symmetric(config.max_clock_error);
+  }
+  if (config.common_sample_clock) errors[1] = errors[0];
+  return errors;
 }
 
 SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
@@ -74,6 +78,7 @@ SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
     Mpu6050Config chip = config.imu;
     chip.sensor = static_cast<int>(i);
     chip.clock_frequency_error = clock_errors[i];
+    if (config.common_sample_clock) chip.sample_grid_from_zero = true;
     imus_[i] = std::make_unique<Mpu6050Model>(*world_, chip);
     lines_[i] = std::make_unique<SimGpioLine>(clock_, config.data_ready_edges[i]);
     imus_[i]->connect_interrupt(lines_[i].get());

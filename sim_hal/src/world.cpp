@@ -266,6 +266,8 @@ World::Instant World::compute_instant(const State& state) const {
   truth.t_s = t_s;
   truth.omega_b_radps = omega_b;
   truth.specific_force_b_mps2 = specific_force_b;
+  truth.vibration_rate_b_radps = kin.vibration_rate_b;
+  truth.vibration_force_b_mps2 = kin.vibration_accel_b;
   truth.q_nb = state.q_nb;
   truth.velocity_n_mps = state.velocity_n;
   truth.position_n_m = state.position_n;

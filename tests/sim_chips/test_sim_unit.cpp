@@ -81,6 +81,34 @@ TEST(SimChipsSimUnit, ChipClocksDifferUnlessMadeIdentical) {
   EXPECT_EQ(lockstep.imu(0).config().clock_frequency_error, lockstep.imu(1).config().clock_frequency_error);
 }
 
+// The bench's same_sample_instants experiment: with one sample clock both chips' data-ready edges
+// fall on the same instants; without it they drift apart by up to a sample period.
+TEST(SimChipsSimUnit, ACommonSampleClockMakesBothChipsSampleAtTheSameInstants) {
+  for (const bool common : {false, true}) {
+    SimUnitConfig config;
+    config.common_sample_clock = common;
+    SimUnit unit(config, 7);
+    configure_imu(unit.i2c(), 0x68);
+    configure_imu(unit.i2c(), 0x69);
+    hal::EdgeEvent first{}, second{};
+    double largest_offset_ns = 0.0;
+    for (int i = 0; i < 400; ++i) {
+      ASSERT_EQ(unit.data_ready(0).wait_edge(50 * kMs, first), hal::EdgeWait::edge);
+      ASSERT_EQ(unit.data_ready(1).wait_edge(50 * kMs, second), hal::EdgeWait::edge);
+      if (i < 20) continue;  // past the two bring-ups
+      largest_offset_ns = std::max(largest_offset_ns, std::abs(static_cast<double>(second.timestamp - first.timestamp)));
+      (void)burst(unit.i2c(), 0x68);
+      (void)burst(unit.i2c(), 0x69);
+    }
+    if (common) {
+      EXPECT_EQ(unit.imu(0).config().clock_frequency_error, unit.imu(1).config().clock_frequency_error);
+      EXPECT_LE(largest_offset_ns, 1.0) << "edges apart by " << largest_offset_ns << " ns";
+    } else {
+      EXPECT_GT(largest_offset_ns, 10'000.0) << "independent clocks should drift apart";
+    }
+  }
+}
+
 TEST(SimChipsSimUnit, SameSeedSameBytesDifferentSeedDifferentBytes) {
   SimUnit a(SimUnitConfig{}, 42), b(SimUnitConfig{}, 42), c(SimUnitConfig{}, 43);
   std::vector<std::uint8_t> bytes_a, bytes_b;

@@ -21,6 +21,29 @@ WorldConfig quiet_flight() {
   return config;
 }
 
+// The truth names the airframe vibration's part of the body rate and specific force, so the bench
+// can score window means against the input without it: subtracting it gives the vibration-free
+// flight, up to the tens of micro-radians the vibration tilts the attitude in which gravity and the
+// Earth rate are seen (under 5e-3 m/s² and 5e-8 rad/s, against 0.3 m/s² and 9e-3 rad/s rms).
+TEST(SimPhysicsFlight, TheTruthSaysWhichPartIsAirframeVibration) {
+  WorldConfig shaking = quiet_flight();
+  std::get<FlightMotion>(shaking.motion).vibration = BodyVibrationConfig{};
+  World with(shaking, 3);
+  World without(quiet_flight(), 3);
+  double largest_vibration = 0.0;
+  for (int k = 1; k <= 20000; ++k) {
+    with.advance_to(test::ms(k));
+    without.advance_to(test::ms(k));
+    const TruthSample a = with.truth();
+    const TruthSample b = without.truth();
+    largest_vibration = std::max(largest_vibration, a.vibration_rate_b_radps.norm());
+    ASSERT_LT((a.omega_b_radps - a.vibration_rate_b_radps - b.omega_b_radps).norm(), 5e-8) << "t=" << a.t_s;
+    ASSERT_LT((a.specific_force_b_mps2 - a.vibration_force_b_mps2 - b.specific_force_b_mps2).norm(), 5e-3) << "t=" << a.t_s;
+    ASSERT_EQ(b.vibration_rate_b_radps, Eigen::Vector3d::Zero());
+  }
+  EXPECT_GT(largest_vibration, 0.5 * kDeg);  // 0.5 °/s rms: the peaks are well above it
+}
+
 TEST(SimPhysicsFlight, IntegratingTheGyroRateReproducesTheAttitude) {
   World world(quiet_flight(), 3);
   const Eigen::Vector3d earth_n = earth::earth_rate_n(world.config().latitude_rad);

@@ -96,7 +96,8 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
   out += fmt::format("Made by `{}` (seeds {}, duration scale {}, {:.0f} s of wall time summed over the runs).\n\n", h.command, h.seeds,
                      h.duration_scale, h.total_wall_s);
   out += "Residual = RMS over 100 s windows (from the convergence time to the end) and seeds of the window-mean error of the "
-         "output against the true body rate / specific force, per axis. Bias error = the same for each sensor's bias "
+         "output against the true body rate / specific force without the airframe vibration (zero-mean, so the mean of the "
+         "continuous input has none of it, while its samples at the sample rate alias), per axis. Bias error = the same for each sensor's bias "
          "estimate against the bias that filter should hold in its own coordinates: the corrected noise-free measurement minus "
          "the de-rotated true input, on samples where both sensors are settled (uncalibrated: the true bias plus what scale, "
          "misalignment and end-point errors add at that end point; calibrated: the bias after the scale correction). "

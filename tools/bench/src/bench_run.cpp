@@ -24,6 +24,13 @@ Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const E
   return est::sensor_to_body<double>(g, sensor, angle) * v;
 }
 
+// What an output's window mean is scored against: the true body rate and specific force without
+// the airframe vibration. The vibration is zero-mean with a bounded integral, so the window mean of
+// the continuous input has none of it; its samples at the sample instants do, because a component
+// near a multiple of the sample rate aliases to near 0 Hz (docs/results.md, flight).
+Eigen::Vector3d scored_rate(const sim::TruthSample& t) { return t.omega_b_radps - t.vibration_rate_b_radps; }
+Eigen::Vector3d scored_force(const sim::TruthSample& t) { return t.specific_force_b_mps2 - t.vibration_force_b_mps2; }
+
 // A dual-IMU sample waiting for the oracle: it needs the angle each servo really settled at,
 // which the truth shows only settle_s after the command changed.
 struct OracleItem {
@@ -113,7 +120,7 @@ class Scorer final : public fw::SampleObserver {
       score_single(s, out, tr);
       return;
     }
-    score(Method::ours, t, out.gyro_radps, out.accel_mps2, tr.omega_b_radps, tr.specific_force_b_mps2);
+    score(Method::ours, t, out.gyro_radps, out.accel_mps2, scored_rate(tr), scored_force(tr));
     if (out.settled[0] && out.settled[1]) {
       const EffectiveBias b = effective_bias(config_.estimator, unit_, {s.input.command_rad[0], s.input.command_rad[1]}, tr);
       score_bias(0, t, loop_->estimator(), b.gyro.data(), b.accel.data());
@@ -185,8 +192,8 @@ class Scorer final : public fw::SampleObserver {
       cal_a += rotate(g, i, angle, s.input.accel_mps2[k] - calibration_[k].accel);
       n += 1.0;
     }
-    score(Method::raw, s.input.t_s, raw_g / n, raw_a / n, tr.omega_b_radps, tr.specific_force_b_mps2);
-    score(Method::turn_on, s.input.t_s, cal_g / n, cal_a / n, tr.omega_b_radps, tr.specific_force_b_mps2);
+    score(Method::raw, s.input.t_s, raw_g / n, raw_a / n, scored_rate(tr), scored_force(tr));
+    score(Method::turn_on, s.input.t_s, cal_g / n, cal_a / n, scored_rate(tr), scored_force(tr));
   }
 
   void score_single(const fw::StreamSample& s, const est::EstimatorOutput& out, const sim::TruthSample& tr) {
@@ -194,7 +201,7 @@ class Scorer final : public fw::SampleObserver {
     const est::Geometry& g = baseline_geometry_;
     const double angle = s.input.command_rad[0];
     score(Method::single_imu, s.input.t_s, rotate(g, 0, angle, s.input.gyro_radps[0] - calibration_[0].gyro),
-          rotate(g, 0, angle, s.input.accel_mps2[0] - calibration_[0].accel), tr.omega_b_radps, tr.specific_force_b_mps2);
+          rotate(g, 0, angle, s.input.accel_mps2[0] - calibration_[0].accel), scored_rate(tr), scored_force(tr));
   }
 
   // The most favourable turn-on calibration: the first 60 s after the sensor settles, against the
@@ -247,7 +254,7 @@ class Scorer final : public fw::SampleObserver {
       }
       const est::EstimatorOutput& o = oracle_.step(item.input);
       const sim::TruthSample& tr = item.truth;
-      score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, tr.omega_b_radps, tr.specific_force_b_mps2);
+      score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, scored_rate(tr), scored_force(tr));
       if (o.settled[0] && o.settled[1]) {
         const EffectiveBias b = effective_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
         score_bias(1, item.input.t_s, oracle_, b.gyro.data(), b.accel.data());

@@ -156,7 +156,7 @@ UnitCalibration calibrate_unit(sim::UnitPreset preset, const std::string& varian
     out.error = "this build has no calibration-rig scenario";
     return out;
   }
-  if (!apply_variant(variant, scenario->unit.world)) {
+  if (!apply_variant(variant, scenario->unit)) {
     out.error = "unknown variant '" + variant + "'";
     return out;
   }

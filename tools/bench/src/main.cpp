@@ -161,7 +161,7 @@ struct Plan {
 sim::Scenario varied_scenario(const std::string& scenario_name, sim::UnitPreset preset, const std::string& variant) {
   auto scenario = sim::make_scenario(scenario_name, preset);
   if (!scenario) throw bad_request("unknown scenario '" + scenario_name + "'");
-  if (!bench::apply_variant(variant, scenario->unit.world)) {
+  if (!bench::apply_variant(variant, scenario->unit)) {
     std::string known;
     for (const auto& v : bench::world_variants()) known += fmt::format(" {} ({})\n", v.key, v.description);
     throw bad_request("unknown variant '" + variant + "'; known:\n" + known);

@@ -1,11 +1,12 @@
 #include "world_variants.hpp"
 
 #include <array>
+#include <variant>
 
 namespace driftless::bench {
 namespace {
 
-constexpr std::array<WorldVariant, 8> kVariants{{
+constexpr std::array<WorldVariant, 11> kVariants{{
     {"none", "all error terms on (the preset as it is)"},
     {"no_g_sensitivity", "gyro g-sensitivity G = 0"},
     {"no_scale_misalignment", "scale factor and cross-axis C = I (gyro and accelerometer)"},
@@ -14,6 +15,10 @@ constexpr std::array<WorldVariant, 8> kVariants{{
     {"no_lever_arm", "no centripetal/tangential terms at the sensors"},
     {"no_temperature_terms", "bias temperature coefficients k1 = k2 = 0"},
     {"no_in_run_bias", "no in-run random walk or Gauss-Markov bias"},
+    {"no_airframe_vibration", "flight: airframe vibration off (rate and linear), manoeuvres kept"},
+    {"straight_and_level", "flight: one straight, level leg at the same speed (no turns, climbs), vibration kept"},
+    {"same_sample_instants",
+     "both chips on sensor 1's sample clock: same frequency and the same tick instants (SimUnitConfig::common_sample_clock)"},
 }};
 
 void zero_scale(sim::TriadErrorSpec& t) {
@@ -34,8 +39,31 @@ void zero_temperature(sim::TriadErrorSpec& t) {
 
 std::span<const WorldVariant> world_variants() { return kVariants; }
 
-bool apply_variant(std::string_view key, sim::WorldConfig& world) {
+namespace {
+
+bool apply_one(std::string_view key, sim::SimUnitConfig& unit) {
+  sim::WorldConfig& world = unit.world;
   if (key == "none") return true;
+  if (key == "no_airframe_vibration") {
+    // Only the amplitudes: the components' seeded phases and directions are drawn as before.
+    if (auto* flight = std::get_if<sim::FlightMotion>(&world.motion)) {
+      flight->vibration.accel_rms_mps2 = 0.0;
+      flight->vibration.rate_rms_radps = 0.0;
+    }
+    return true;
+  }
+  if (key == "straight_and_level") {
+    if (auto* flight = std::get_if<sim::FlightMotion>(&world.motion)) {
+      double cycle_s = 0.0;
+      for (const sim::FlightLeg& leg : flight->legs) cycle_s += leg.duration_s;
+      flight->legs = {sim::FlightLeg{.duration_s = cycle_s, .turn_rate_radps = 0.0, .climb_angle_rad = 0.0}};
+    }
+    return true;
+  }
+  if (key == "same_sample_instants") {
+    unit.common_sample_clock = true;
+    return true;
+  }
   for (std::size_t i = 0; i < 2; ++i) {
     sim::SensorErrorSpec& s = world.sensors[i];
     if (key == "no_g_sensitivity") {
@@ -61,6 +89,17 @@ bool apply_variant(std::string_view key, sim::WorldConfig& world) {
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool apply_variant(std::string_view key, sim::SimUnitConfig& unit) {
+  while (true) {
+    const std::size_t plus = key.find('+');
+    if (!apply_one(key.substr(0, plus), unit)) return false;
+    if (plus == std::string_view::npos) return true;
+    key.remove_prefix(plus + 1);
+  }
 }
 
 }  // namespace driftless::bench

@@ -4,7 +4,7 @@
 #include <span>
 #include <string_view>
 
-#include "driftless/sim_hal/world_config.hpp"
+#include "driftless/sim_hal/sim_unit.hpp"
 
 namespace driftless::bench {
 
@@ -14,7 +14,8 @@ struct WorldVariant {
 };
 
 std::span<const WorldVariant> world_variants();
-// False for an unknown key.
-bool apply_variant(std::string_view key, sim::WorldConfig& world);
+// Applies one variant, or several joined by '+' (e.g. "same_sample_instants+no_airframe_vibration"),
+// to the unit and its world. False for an unknown key.
+bool apply_variant(std::string_view key, sim::SimUnitConfig& unit);
 
 }  // namespace driftless::bench

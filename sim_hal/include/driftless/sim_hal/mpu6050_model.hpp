@@ -28,6 +28,11 @@ struct Mpu6050Config {
   double clock_frequency_error = 0.0;      // fractional: +1e-3 runs the sample clock 0.1 % fast
   hal::TimeNs startup_time = 30'000'000;   // wake to first sample (gyro start-up, PS-MPU-6000A: 30 ms)
   hal::TimeNs int_pulse_width = 50'000;    // INT pulse when LATCH_INT_EN = 0 (50 µs)
+  // Experiment switch (no real part does this): the internal ticks lie on the grid k·period from
+  // t = 0 instead of starting when the chip wakes, and the output and accelerometer decimation
+  // count on that grid's index. Two chips with this and the same clock_frequency_error sample at
+  // exactly the same instants.
+  bool sample_grid_from_zero = false;
 };
 
 class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {

@@ -38,6 +38,11 @@ struct SimUnitConfig {
   double max_clock_error = 1e-3;
   bool identical_chip_clocks = false;
   std::optional<std::array<double, 2>> clock_frequency_error;
+  // Experiment switch: both chips on one sample clock (chip 1's frequency error, whichever of
+  // the above chose it, for both) with their ticks on one grid from t = 0
+  // (Mpu6050Config::sample_grid_from_zero), so every output sample of one chip is taken at the
+  // same instant as one of the other's.
+  bool common_sample_clock = false;
   // Unset: the run seed draws everything. Set: it draws the unit's fixed parameters (sensor
   // errors, servo end-point offsets, chip clock errors) while the run seed draws noise, in-run
   // bias walks and servo repeatability, so a calibration run and a later run with another

@@ -11,6 +11,12 @@ struct TruthSample {
   // Inertial angular rate of the housing B and specific force f = a − g at B's origin, in B.
   Eigen::Vector3d omega_b_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d specific_force_b_mps2 = Eigen::Vector3d::Zero();
+  // The airframe vibration's part of the two above: sums of sinusoids, zero-mean with a bounded
+  // integral, so it leaves no trace in the mean over a window of the continuous input. Samples of
+  // it at the sample instants do leave one: a component near a multiple of the sample rate aliases
+  // to near 0 Hz. Residuals of window means are therefore scored against the input without it.
+  Eigen::Vector3d vibration_rate_b_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vibration_force_b_mps2 = Eigen::Vector3d::Zero();
   // Servo angles θ_i, their rates and angular accelerations (output shaft, true, not commanded).
   double theta_rad[2] = {0.0, 0.0};
   double theta_rate_radps[2] = {0.0, 0.0};
