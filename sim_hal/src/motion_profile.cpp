@@ -201,7 +201,9 @@ BodyKinematics MotionProfile::at(double t_s) const {
     const Eigen::Vector3d rate = c.rate_amplitude_b * std::cos(w * t_s + c.rate_phase_rad);
     k.omega_nb_b += rate;
     k.vibration_rate_b += rate;
-    k.alpha_nb_b -= c.rate_amplitude_b * (w * std::sin(w * t_s + c.rate_phase_rad));
+    const Eigen::Vector3d alpha = c.rate_amplitude_b * (w * std::sin(w * t_s + c.rate_phase_rad));
+    k.alpha_nb_b -= alpha;
+    k.vibration_alpha_b -= alpha;
     k.vibration_accel_b += c.accel_amplitude_b * std::sin(w * t_s + c.accel_phase_rad);
   }
   return k;

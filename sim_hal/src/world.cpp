@@ -292,13 +292,19 @@ World::Instant World::compute_instant(const State& state) const {
     Eigen::Vector3d gyro_b = omega_b;
     if (on.servo_rate_in_gyro) gyro_b += rate * mount.axis_b;
     Eigen::Vector3d force_b = specific_force_b;
+    Eigen::Vector3d vibration_force_b = kin.vibration_accel_b;
     if (on.lever_arm) {
       const Eigen::Vector3d& p = position_b[i];
       const Eigen::Vector3d radius = p - mount.pivot_b;
       const Eigen::Vector3d tangential = mount.axis_b.cross(radius);
       const Eigen::Vector3d p_dot = rate * tangential;
       const Eigen::Vector3d p_ddot = accel * tangential + rate * rate * mount.axis_b.cross(tangential);
+      const auto lever = [&](const Eigen::Vector3d& w, const Eigen::Vector3d& a) -> Eigen::Vector3d {
+        return a.cross(p) + w.cross(w.cross(p)) + 2.0 * w.cross(p_dot);
+      };
       force_b += alpha_b.cross(p) + omega_b.cross(omega_b.cross(p)) + 2.0 * omega_b.cross(p_dot) + p_ddot;
+      vibration_force_b += lever(omega_b, alpha_b) - lever(omega_b - kin.vibration_rate_b,
+                                                                   alpha_b - kin.vibration_alpha_b + kin.vibration_rate_b.cross(earth_rate_b));
     }
     if (on.vibration_coupling) {
       const std::size_t j = 1 - i;
@@ -309,6 +315,8 @@ World::Instant World::compute_instant(const State& state) const {
     const Eigen::Matrix3d body_to_sensor = out.sensor_to_body[i].transpose();
     truth.omega_s_radps[i] = body_to_sensor * gyro_b;
     truth.specific_force_s_mps2[i] = body_to_sensor * force_b;
+    truth.vibration_rate_s_radps[i] = body_to_sensor * kin.vibration_rate_b;
+    truth.vibration_force_s_mps2[i] = body_to_sensor * vibration_force_b;
     if (on.sensor_errors) {
       const SensorErrorModel& model = errors_[i];
       truth.gyro_bias_radps[i] = model.gyro_bias(state.gyro_in_run[i].value(), state.die_temp_c[i],

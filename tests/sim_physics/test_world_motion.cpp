@@ -40,8 +40,14 @@ TEST(SimPhysicsFlight, TheTruthSaysWhichPartIsAirframeVibration) {
     ASSERT_LT((a.omega_b_radps - a.vibration_rate_b_radps - b.omega_b_radps).norm(), 5e-8) << "t=" << a.t_s;
     ASSERT_LT((a.specific_force_b_mps2 - a.vibration_force_b_mps2 - b.specific_force_b_mps2).norm(), 5e-3) << "t=" << a.t_s;
     ASSERT_EQ(b.vibration_rate_b_radps, Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < 2; ++i) {  // at each sensor, lever arm included
+      ASSERT_LT((a.omega_s_radps[i] - a.vibration_rate_s_radps[i] - b.omega_s_radps[i]).norm(), 5e-8) << "t=" << a.t_s;
+      ASSERT_LT((a.specific_force_s_mps2[i] - a.vibration_force_s_mps2[i] - b.specific_force_s_mps2[i]).norm(), 5e-3)
+          << "t=" << a.t_s;
+    }
   }
   EXPECT_GT(largest_vibration, 0.5 * kDeg);  // 0.5 °/s rms: the peaks are well above it
+  ASSERT_TRUE(with.config().effects.lever_arm);  // so the per-sensor parts include the lever arm's
 }
 
 TEST(SimPhysicsFlight, IntegratingTheGyroRateReproducesTheAttitude) {

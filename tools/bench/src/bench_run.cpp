@@ -28,8 +28,13 @@ Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const E
 // the airframe vibration. The vibration is zero-mean with a bounded integral, so the window mean of
 // the continuous input has none of it; its samples at the sample instants do, because a component
 // near a multiple of the sample rate aliases to near 0 Hz (docs/results.md, flight).
+// The same at sensor k, in S_k, for the bias a filter should hold and the turn-on calibration.
 Eigen::Vector3d scored_rate(const sim::TruthSample& t) { return t.omega_b_radps - t.vibration_rate_b_radps; }
 Eigen::Vector3d scored_force(const sim::TruthSample& t) { return t.specific_force_b_mps2 - t.vibration_force_b_mps2; }
+Eigen::Vector3d scored_rate(const sim::TruthSample& t, std::size_t k) { return t.omega_s_radps[k] - t.vibration_rate_s_radps[k]; }
+Eigen::Vector3d scored_force(const sim::TruthSample& t, std::size_t k) {
+  return t.specific_force_s_mps2[k] - t.vibration_force_s_mps2[k];
+}
 
 // A dual-IMU sample waiting for the oracle: it needs the angle each servo really settled at,
 // which the truth shows only settle_s after the command changed.
@@ -53,12 +58,14 @@ EffectiveBias effective_bias(const est::EstimatorConfig& config, const sim::Unit
   for (std::size_t k = 0; k < 2; ++k) {
     const est::SensorCorrectionT<double> c = est::sensor_correction<double>(config.sensor_calibration[k]);
     const sim::SensorCalibrationTruth& t = unit.sensor[k];
-    const Eigen::Vector3d accel = c.accel_inverse * (t.accel_scale_misalignment * tr.specific_force_s_mps2[k] + tr.accel_bias_mps2[k]);
-    const Eigen::Vector3d gyro = c.gyro_inverse * (t.gyro_scale_misalignment * tr.omega_s_radps[k] + tr.gyro_bias_radps[k]) -
+    const Eigen::Vector3d accel = c.accel_inverse * (t.accel_scale_misalignment * scored_force(tr, k) + tr.accel_bias_mps2[k]);
+    // The true gyro bias holds G·f_S with the vibration in f_S; take that part out with the rest.
+    const Eigen::Vector3d gyro_bias = tr.gyro_bias_radps[k] - t.g_sensitivity * tr.vibration_force_s_mps2[k];
+    const Eigen::Vector3d gyro = c.gyro_inverse * (t.gyro_scale_misalignment * scored_rate(tr, k) + gyro_bias) -
                                  c.gyro_g_compensation * accel;
     const Eigen::Matrix3d to_body = est::sensor_to_body<double>(config.geometry, static_cast<int>(k), angle_rad[k]);
-    b.gyro[k] = gyro - to_body.transpose() * tr.omega_b_radps;
-    b.accel[k] = accel - to_body.transpose() * tr.specific_force_b_mps2;
+    b.gyro[k] = gyro - to_body.transpose() * scored_rate(tr);
+    b.accel[k] = accel - to_body.transpose() * scored_force(tr);
   }
   return b;
 }
@@ -217,8 +224,8 @@ class Scorer final : public fw::SampleObserver {
       c.done = true;
       return;
     }
-    c.gyro_sum += gyro - tr.omega_s_radps[k];
-    c.accel_sum += accel - tr.specific_force_s_mps2[k];
+    c.gyro_sum += gyro - scored_rate(tr, k);
+    c.accel_sum += accel - scored_force(tr, k);
     c.count += 1.0;
   }
 

@@ -74,8 +74,9 @@ struct BodyKinematics {
   // Linear vibration of the housing: micrometre displacements, so it enters the specific
   // force but not the trajectory.
   Eigen::Vector3d vibration_accel_b = Eigen::Vector3d::Zero();
-  // The airframe vibration's part of omega_nb_b.
+  // The airframe vibration's part of omega_nb_b and alpha_nb_b.
   Eigen::Vector3d vibration_rate_b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vibration_alpha_b = Eigen::Vector3d::Zero();
 };
 
 Eigen::Quaterniond attitude_from_euler(double roll_rad, double pitch_rad, double yaw_rad);

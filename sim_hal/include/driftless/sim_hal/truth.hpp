@@ -31,6 +31,9 @@ struct TruthSample {
   // included): what a perfect sensor would put out.
   Eigen::Vector3d omega_s_radps[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Eigen::Vector3d specific_force_s_mps2[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  // The airframe vibration's part of the two above (directly and through the lever arm), in S_i.
+  Eigen::Vector3d vibration_rate_s_radps[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d vibration_force_s_mps2[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   // Attitude (maps B to N = ENU), velocity and position of B's origin in N.
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
   Eigen::Vector3d velocity_n_mps = Eigen::Vector3d::Zero();
