@@ -28,10 +28,12 @@ Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const E
 // the airframe vibration. The vibration is zero-mean with a bounded integral, so the window mean of
 // the continuous input has none of it; its samples at the sample instants do, because a component
 // near a multiple of the sample rate aliases to near 0 Hz (docs/results.md, flight).
-// The same at sensor k, in S_k, for the bias a filter should hold and the turn-on calibration.
 Eigen::Vector3d scored_rate(const sim::TruthSample& t) { return t.omega_b_radps - t.vibration_rate_b_radps; }
 Eigen::Vector3d scored_force(const sim::TruthSample& t) { return t.specific_force_b_mps2 - t.vibration_force_b_mps2; }
-Eigen::Vector3d scored_rate(const sim::TruthSample& t, std::size_t k) { return t.omega_s_radps[k] - t.vibration_rate_s_radps[k]; }
+// The same at sensor k, in S_k, for the bias a filter should hold and the turn-on calibration.
+Eigen::Vector3d scored_rate(const sim::TruthSample& t, std::size_t k) {
+  return t.omega_s_radps[k] - t.vibration_rate_s_radps[k];
+}
 Eigen::Vector3d scored_force(const sim::TruthSample& t, std::size_t k) {
   return t.specific_force_s_mps2[k] - t.vibration_force_s_mps2[k];
 }
