@@ -23,9 +23,17 @@ function(driftless_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-set(DRIFTLESS_TEST_AREAS "estimator;sim_chips;sim_physics;drivers;mavlink;allan;firmware;tools;calibrate;bench;structure;hardware"
-    CACHE STRING "Test folders to build (a developer may narrow it to the area at hand)")
-foreach(area ${DRIFTLESS_TEST_AREAS})
+# "all" (the default) means every area below, so an area added later reaches existing build
+# folders too; a developer may narrow it to the areas at hand, e.g. "estimator;firmware".
+set(driftless_all_test_areas estimator sim_chips sim_physics drivers mavlink allan firmware tools calibrate bench structure hardware)
+set(DRIFTLESS_TEST_AREAS "all" CACHE STRING "Test folders to build: all, or a list of folders of tests/")
+set(driftless_test_areas ${DRIFTLESS_TEST_AREAS})
+if(DRIFTLESS_TEST_AREAS STREQUAL "all")
+  set(driftless_test_areas ${driftless_all_test_areas})
+else()
+  message(STATUS "driftless: building only the test areas ${DRIFTLESS_TEST_AREAS} (DRIFTLESS_TEST_AREAS)")
+endif()
+foreach(area ${driftless_test_areas})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     message(FATAL_ERROR "DRIFTLESS_TEST_AREAS names '${area}', which is no folder of tests/")
   endif()
