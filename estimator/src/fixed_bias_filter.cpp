@@ -115,13 +115,13 @@ BiasUpdate FixedBiasFilter<Scalar, T>::update(const Vec3& difference, const Mat3
 }
 
 template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::BiasMap FixedBiasFilter<Scalar, T>::current_bias_map() const {
+typename FixedBiasFilter<Scalar, T>::BiasMap FixedBiasFilter<Scalar, T>::current_bias_map() const
+  requires T
+{
   BiasMap t = BiasMap::Zero();
   t.template leftCols<6>().setIdentity();
-  if constexpr (T) {
-    t.template block<3, 3>(0, coefficient_offset(0)).diagonal().setConstant(delta_t_[0]);
-    t.template block<3, 3>(3, coefficient_offset(1)).diagonal().setConstant(delta_t_[1]);
-  }
+  t.template block<3, 3>(0, coefficient_offset(0)).diagonal().setConstant(delta_t_[0]);
+  t.template block<3, 3>(3, coefficient_offset(1)).diagonal().setConstant(delta_t_[1]);
   return t;
 }
 

@@ -303,10 +303,13 @@ World::Instant World::compute_instant(const State& state) const {
         return a.cross(p) + w.cross(w.cross(p)) + 2.0 * w.cross(p_dot);
       };
       force_b += alpha_b.cross(p) + omega_b.cross(omega_b.cross(p)) + 2.0 * omega_b.cross(p_dot) + p_ddot;
-      // The vibration's part of the lever-arm terms: all of them less those of the motion without it.
-      const Eigen::Vector3d smooth_omega_b = omega_b - kin.vibration_rate_b;
-      const Eigen::Vector3d smooth_alpha_b = alpha_b - kin.vibration_alpha_b + kin.vibration_rate_b.cross(earth_rate_b);
-      vibration_force_b += lever(omega_b, alpha_b) - lever(smooth_omega_b, smooth_alpha_b);
+      // The vibration's part of the lever-arm terms: all of them less those of the motion without
+      // it (nothing to compute for a unit without airframe vibration).
+      if (!kin.vibration_rate_b.isZero(0.0) || !kin.vibration_alpha_b.isZero(0.0)) {
+        const Eigen::Vector3d smooth_omega_b = omega_b - kin.vibration_rate_b;
+        const Eigen::Vector3d smooth_alpha_b = alpha_b - kin.vibration_alpha_b + kin.vibration_rate_b.cross(earth_rate_b);
+        vibration_force_b += lever(omega_b, alpha_b) - lever(smooth_omega_b, smooth_alpha_b);
+      }
     }
     if (on.vibration_coupling) {
       const std::size_t j = 1 - i;

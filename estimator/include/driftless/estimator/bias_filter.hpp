@@ -21,6 +21,7 @@ class BiasFilter {
   using Mat6 = Mat6T<Scalar>;
   using Biases = FixedBiasFilter<Scalar, false>;
   using BiasesWithTemperature = FixedBiasFilter<Scalar, true>;
+  using Filters = std::variant<Biases, BiasesWithTemperature>;
 
   // `sample_interval_s` sets the per-sample measurement variance from the noise densities.
   BiasFilter(const BiasFilterConfig& config, double sample_interval_s);
@@ -60,7 +61,9 @@ class BiasFilter {
     return std::visit(std::forward<Call>(call), filter_);
   }
 
-  std::variant<Biases, BiasesWithTemperature> filter_;
+  static Filters make(const BiasFilterConfig& config, double sample_interval_s);
+
+  Filters filter_;
 };
 
 extern template class BiasFilter<double>;

@@ -62,7 +62,8 @@ class FixedBiasFilter {
 
  private:
   // Maps the 12-state to the current biases: [I₆, diag(ΔT1·I₃, ΔT2·I₃)].
-  BiasMap current_bias_map() const;
+  BiasMap current_bias_map() const
+    requires TemperatureCoefficients;
 
   BiasFilterConfig config_;
   Scalar measurement_variance_;
