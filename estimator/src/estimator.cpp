@@ -9,7 +9,20 @@ Estimator<Scalar>::Estimator(const EstimatorConfig& config)
       correction_{sensor_correction<Scalar>(config.sensor_calibration[0]), sensor_correction<Scalar>(config.sensor_calibration[1])},
       settle_(config.schedule.settle_s),
       gyro_(config.gyro, nominal_dt_s_),
-      accel_(config.accel, nominal_dt_s_) {}
+      accel_(config.accel, nominal_dt_s_, landing_sigma_in_use(config)) {}
+
+template <typename Scalar>
+void Estimator<Scalar>::follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad) {
+  out_.settled = settle_.update(t_s, {static_cast<double>(command_rad[0]), static_cast<double>(command_rad[1])});
+  for (int i = 0; i < kSensorCount; ++i) {
+    if (settle_.commanded(i)) accel_.renew_landing(i);
+  }
+}
+
+template <typename Scalar>
+Mat3T<Scalar> Estimator<Scalar>::to_body(int sensor, Scalar command_rad) const {
+  return sensor_to_body<Scalar>(config_.geometry, sensor, command_rad + accel_.landing_angle(sensor));
+}
 
 template <typename Scalar>
 typename Estimator<Scalar>::CorrectedSensor Estimator<Scalar>::correct(std::size_t sensor, const Sample& sample) const {
@@ -20,6 +33,19 @@ typename Estimator<Scalar>::CorrectedSensor Estimator<Scalar>::correct(std::size
   out.gyro.noalias() = c.gyro_inverse * sample.gyro_radps[sensor];
   out.gyro.noalias() -= c.gyro_g_compensation * out.accel;
   return out;
+}
+
+template <typename Scalar>
+typename BiasFilter<Scalar>::LandingColumns Estimator<Scalar>::landing_columns(
+    const std::array<Vec3T<Scalar>, kSensorCount>& accel_b) const {
+  typename BiasFilter<Scalar>::LandingColumns columns;
+  if (!accel_.has_landing_angles()) return columns.setZero();
+  // A landing error δ_i turns sensor i's reading of the specific force f by δ_i about u_i; f is
+  // the two sensors' mean (their biases are far below the g that makes δ observable).
+  const Vec3T<Scalar> force_b = Scalar(0.5) * (accel_b[0] + accel_b[1]);
+  columns.col(0) = -config_.geometry.axis[0].template cast<Scalar>().cross(force_b);
+  columns.col(1) = config_.geometry.axis[1].template cast<Scalar>().cross(force_b);
+  return columns;
 }
 
 template <typename Scalar>
@@ -62,13 +88,12 @@ template <typename Scalar>
 const typename Estimator<Scalar>::Output& Estimator<Scalar>::step_single(int sensor, const Sample& sample) {
   advance_time(sample.t_s);
   const auto k = static_cast<std::size_t>(sensor);
-  std::array<double, kSensorCount> commands{static_cast<double>(sample.command_rad[0]), static_cast<double>(sample.command_rad[1])};
-  out_.settled = settle_.update(sample.t_s, commands);
+  follow_commands(sample.t_s, sample.command_rad);
   observe_temperature(sensor, sample);
-  const Mat3T<Scalar> to_body = sensor_to_body<Scalar>(config_.geometry, sensor, sample.command_rad[k]);
+  const Mat3T<Scalar> rotation = to_body(sensor, sample.command_rad[k]);
   const CorrectedSensor corrected = correct(k, sample);
-  out_.sensor_gyro_radps[k].noalias() = to_body * (corrected.gyro - gyro_.bias(sensor));
-  out_.sensor_accel_mps2[k].noalias() = to_body * (corrected.accel - accel_.bias(sensor));
+  out_.sensor_gyro_radps[k].noalias() = rotation * (corrected.gyro - gyro_.bias(sensor));
+  out_.sensor_accel_mps2[k].noalias() = rotation * (corrected.accel - accel_.bias(sensor));
   out_.sensor_gyro_radps[1 - k].setZero();
   out_.sensor_accel_mps2[1 - k].setZero();
   out_.gyro_radps = out_.sensor_gyro_radps[k];
@@ -81,24 +106,23 @@ template <typename Scalar>
 const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& sample) {
   advance_time(sample.t_s);
 
-  out_.settled = settle_.update(sample.t_s, {static_cast<double>(sample.command_rad[0]),
-                                             static_cast<double>(sample.command_rad[1])});
-  std::array<Mat3T<Scalar>, kSensorCount> to_body;
+  follow_commands(sample.t_s, sample.command_rad);
+  std::array<Mat3T<Scalar>, kSensorCount> rotation;
   std::array<Vec3T<Scalar>, kSensorCount> gyro_b;
   std::array<Vec3T<Scalar>, kSensorCount> accel_b;
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     observe_temperature(i, sample);
-    to_body[k] = sensor_to_body<Scalar>(config_.geometry, i, sample.command_rad[k]);
+    rotation[k] = to_body(i, sample.command_rad[k]);
     const CorrectedSensor corrected = correct(k, sample);
-    gyro_b[k].noalias() = to_body[k] * corrected.gyro;
-    accel_b[k].noalias() = to_body[k] * corrected.accel;
+    gyro_b[k].noalias() = rotation[k] * corrected.gyro;
+    accel_b[k].noalias() = rotation[k] * corrected.accel;
   }
 
   if (out_.settled[0] && out_.settled[1]) {
     out_.flags |= output_flags::filter_updated;
-    const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], to_body[0], to_body[1]);
-    const BiasUpdate a = accel_.update(accel_b[0] - accel_b[1], to_body[0], to_body[1]);
+    const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);
+    const BiasUpdate a = accel_.update(accel_b[0] - accel_b[1], rotation[0], rotation[1], landing_columns(accel_b));
     if (!g.accepted) out_.flags |= output_flags::gyro_rejected;
     if (!a.accepted) out_.flags |= output_flags::accel_rejected;
     if (g.recovered || a.recovered) out_.flags |= output_flags::filter_recovered;
@@ -106,8 +130,8 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
 
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    out_.sensor_gyro_radps[k].noalias() = gyro_b[k] - to_body[k] * gyro_.bias(i);
-    out_.sensor_accel_mps2[k].noalias() = accel_b[k] - to_body[k] * accel_.bias(i);
+    out_.sensor_gyro_radps[k].noalias() = gyro_b[k] - rotation[k] * gyro_.bias(i);
+    out_.sensor_accel_mps2[k].noalias() = accel_b[k] - rotation[k] * accel_.bias(i);
   }
 
   // The mean of the settled sensors; while one is in transit its commanded angle is not its

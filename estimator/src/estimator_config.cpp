@@ -39,6 +39,7 @@ bool is_rotation(const Eigen::Matrix3d& m) {
 }
 
 constexpr double kMaxEndpointDeviationRad = 5.0 * 3.14159265358979323846 / 180.0;
+constexpr double kMaxLandingSigmaRad = 3.0 * 3.14159265358979323846 / 180.0;
 
 bool plausible_scale_matrix(const Eigen::Matrix3d& m) {
   return m.allFinite() && (m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 0.2;
@@ -50,6 +51,11 @@ void apply_calibration(const Calibration& calibration, EstimatorConfig& config) 
   config.sensor_calibration = calibration.sensors;
   config.geometry.endpoints = calibration.endpoints;
   config.calibration_id = calibration.id;
+}
+
+double landing_sigma_in_use(const EstimatorConfig& config) {
+  const bool calibrated = config.geometry.endpoints[0].has_value() && config.geometry.endpoints[1].has_value();
+  return calibrated ? config.geometry.landing_sigma_rad : 0.0;
 }
 
 int observability_rank(const Geometry& geometry, double amplitude_rad) {
@@ -81,6 +87,11 @@ std::vector<ConfigError> validate(const EstimatorConfig& c) {
     if (!is_rotation(c.geometry.mounting[i]))
       errors.push_back({indexed("geometry.mounting", i), "must be a proper rotation matrix (orthonormal, determinant +1)"});
   }
+
+  // Beyond a few degrees the small-angle landing model no longer holds: a wrong unit, not a servo.
+  if (!(std::isfinite(c.geometry.landing_sigma_rad) && c.geometry.landing_sigma_rad >= 0.0 &&
+        c.geometry.landing_sigma_rad <= kMaxLandingSigmaRad))
+    errors.push_back({"geometry.landing_sigma_rad", "must be in [0, 3°] (0 turns the landing estimates off)"});
 
   const auto& s = c.schedule;
   if (!positive_finite(s.dwell_s)) errors.push_back({"schedule.dwell_s", "must be a positive time in s"});

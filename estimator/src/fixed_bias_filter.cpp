@@ -1,18 +1,20 @@
 #include "driftless/estimator/fixed_bias_filter.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 namespace driftless::est {
 
-template <typename Scalar, bool T>
-FixedBiasFilter<Scalar, T>::FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance)
-    : config_(config), measurement_variance_(measurement_variance) {
+template <typename Scalar, bool T, bool L>
+FixedBiasFilter<Scalar, T, L>::FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance,
+                                               Scalar landing_variance)
+    : config_(config), measurement_variance_(measurement_variance), landing_variance_(landing_variance) {
   reset();
 }
 
-template <typename Scalar, bool T>
-void FixedBiasFilter<Scalar, T>::reset() {
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::reset() {
   const auto bias_variance = static_cast<Scalar>(config_.initial_sigma * config_.initial_sigma);
   x_.setZero();
   p_.setZero();
@@ -21,14 +23,15 @@ void FixedBiasFilter<Scalar, T>::reset() {
     p_.diagonal().template segment<6>(kCoefficientOffset).setConstant(
         static_cast<Scalar>(config_.temperature_coefficient_sigma * config_.temperature_coefficient_sigma));
   }
+  if constexpr (L) p_.diagonal().template segment<kSensorCount>(kLandingOffset).setConstant(landing_variance_);
   // A new reference with the coefficients forgotten: b alone is the bias at the next reading.
   have_reference_ = {false, false};
   delta_t_ = {Scalar(0), Scalar(0)};
   consecutive_rejections_ = 0;
 }
 
-template <typename Scalar, bool T>
-void FixedBiasFilter<Scalar, T>::observe_temperature(int sensor, Scalar temp_c) {
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::observe_temperature(int sensor, Scalar temp_c) {
   if constexpr (!T) {
     static_cast<void>(sensor);
     static_cast<void>(temp_c);
@@ -43,8 +46,8 @@ void FixedBiasFilter<Scalar, T>::observe_temperature(int sensor, Scalar temp_c) 
   }
 }
 
-template <typename Scalar, bool T>
-void FixedBiasFilter<Scalar, T>::predict(Scalar dt_s) {
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::predict(Scalar dt_s) {
   if (!(dt_s > Scalar(0))) return;
   for (int sensor = 0; sensor < kSensorCount; ++sensor) {
     const auto k = static_cast<Scalar>(config_.bias_random_walk[static_cast<std::size_t>(sensor)]);
@@ -67,15 +70,36 @@ void FixedBiasFilter<Scalar, T>::predict(Scalar dt_s) {
   }
 }
 
-template <typename Scalar, bool T>
-BiasUpdate FixedBiasFilter<Scalar, T>::update(const Vec3& difference, const Mat3& r1, const Mat3& r2) {
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::renew_landing(int sensor) {
+  if constexpr (L) {
+    const int i = landing_offset(sensor);
+    x_(i) = Scalar(0);
+    p_.row(i).setZero();
+    p_.col(i).setZero();
+    p_(i, i) = landing_variance_;
+  } else {
+    static_cast<void>(sensor);
+  }
+}
+
+template <typename Scalar, bool T, bool L>
+BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+                                                 const LandingColumns& landing_columns) {
   Jacobian h;
   if constexpr (T) {
-    h << r1, -r2, r1 * delta_t_[0], -r2 * delta_t_[1];
+    h.template leftCols<12>() << r1, -r2, r1 * delta_t_[0], -r2 * delta_t_[1];
   } else {
-    h << r1, -r2;
+    h.template leftCols<6>() << r1, -r2;
   }
-  const Vec3 innovation = difference - h * x_;
+  if constexpr (L) {
+    h.template rightCols<kSensorCount>() = landing_columns;
+  } else {
+    static_cast<void>(landing_columns);
+  }
+  // The de-rotation already used δ̂, so the landing states predict no difference of their own.
+  const Vec3 innovation =
+      difference - h.template leftCols<kLandingOffset>() * x_.template head<kLandingOffset>();
   const Eigen::Matrix<Scalar, kStates, 3> pht = p_ * h.transpose();
   Mat3 s = h * pht;
   s.diagonal().array() += measurement_variance_;
@@ -114,8 +138,8 @@ BiasUpdate FixedBiasFilter<Scalar, T>::update(const Vec3& difference, const Mat3
   return result;
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::BiasMap FixedBiasFilter<Scalar, T>::current_bias_map() const
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::BiasMap FixedBiasFilter<Scalar, T, L>::current_bias_map() const
   requires T
 {
   BiasMap t = BiasMap::Zero();
@@ -125,24 +149,24 @@ typename FixedBiasFilter<Scalar, T>::BiasMap FixedBiasFilter<Scalar, T>::current
   return t;
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Vec6 FixedBiasFilter<Scalar, T>::state() const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Vec6 FixedBiasFilter<Scalar, T, L>::state() const {
   if constexpr (T) return current_bias_map() * x_;
-  else return x_;
+  else return x_.template head<6>();
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Mat6 FixedBiasFilter<Scalar, T>::covariance() const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Mat6 FixedBiasFilter<Scalar, T, L>::covariance() const {
   if constexpr (T) {
     const BiasMap t = current_bias_map();
     return t * p_ * t.transpose();
   } else {
-    return p_;
+    return p_.template topLeftCorner<6, 6>();
   }
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::bias(int sensor) const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::bias(int sensor) const {
   if constexpr (T) {
     return x_.template segment<3>(bias_offset(sensor)) +
            x_.template segment<3>(coefficient_offset(sensor)) * delta_t_[static_cast<std::size_t>(sensor)];
@@ -151,8 +175,8 @@ typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::bias(int s
   }
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::sigma(int sensor) const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::sigma(int sensor) const {
   const int b = bias_offset(sensor);
   if constexpr (T) {
     // var(b + kΔT) = P_bb + 2ΔT·P_bk + ΔT²·P_kk, per axis.
@@ -167,8 +191,8 @@ typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::sigma(int 
   }
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperature_coefficient(int sensor) const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::temperature_coefficient(int sensor) const {
   if constexpr (T) {
     return x_.template segment<3>(coefficient_offset(sensor));
   } else {
@@ -177,8 +201,8 @@ typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperatur
   }
 }
 
-template <typename Scalar, bool T>
-typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperature_coefficient_sigma(int sensor) const {
+template <typename Scalar, bool T, bool L>
+typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::temperature_coefficient_sigma(int sensor) const {
   if constexpr (T) {
     return p_.diagonal().template segment<3>(coefficient_offset(sensor)).cwiseSqrt();
   } else {
@@ -187,9 +211,27 @@ typename FixedBiasFilter<Scalar, T>::Vec3 FixedBiasFilter<Scalar, T>::temperatur
   }
 }
 
-template class FixedBiasFilter<double, false>;
-template class FixedBiasFilter<double, true>;
-template class FixedBiasFilter<float, false>;
-template class FixedBiasFilter<float, true>;
+template <typename Scalar, bool T, bool L>
+Scalar FixedBiasFilter<Scalar, T, L>::landing_angle(int sensor) const {
+  if constexpr (L) return x_(landing_offset(sensor));
+  static_cast<void>(sensor);
+  return Scalar(0);
+}
+
+template <typename Scalar, bool T, bool L>
+Scalar FixedBiasFilter<Scalar, T, L>::landing_sigma(int sensor) const {
+  if constexpr (L) return std::sqrt(std::max(p_(landing_offset(sensor), landing_offset(sensor)), Scalar(0)));
+  static_cast<void>(sensor);
+  return Scalar(0);
+}
+
+template class FixedBiasFilter<double, false, false>;
+template class FixedBiasFilter<double, true, false>;
+template class FixedBiasFilter<double, false, true>;
+template class FixedBiasFilter<double, true, true>;
+template class FixedBiasFilter<float, false, false>;
+template class FixedBiasFilter<float, true, false>;
+template class FixedBiasFilter<float, false, true>;
+template class FixedBiasFilter<float, true, true>;
 
 }  // namespace driftless::est

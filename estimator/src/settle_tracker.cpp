@@ -6,7 +6,8 @@ std::array<bool, kSensorCount> SettleTracker::update(double t_s, const std::arra
   std::array<bool, kSensorCount> settled{};
   for (std::size_t i = 0; i < kSensorCount; ++i) {
     // The first command counts as a change: where the servo was before start is unknown.
-    if (!started_ || command_rad[i] != last_command_[i]) {
+    commanded_[i] = !started_ || command_rad[i] != last_command_[i];
+    if (commanded_[i]) {
       last_command_[i] = command_rad[i];
       changed_at_s_[i] = t_s;
     }

@@ -53,6 +53,9 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     r.vector3("axis2", e.geometry.axis[1]);
     r.matrix3("mounting1", e.geometry.mounting[0]);
     r.matrix3("mounting2", e.geometry.mounting[1]);
+    double landing_sigma_deg = e.geometry.landing_sigma_rad * 180.0 / std::numbers::pi;
+    r.number("landing_sigma_deg", landing_sigma_deg);
+    e.geometry.landing_sigma_rad = landing_sigma_deg * std::numbers::pi / 180.0;
   });
   section("schedule", [&](TableReader& r) {
     r.number("dwell_s", e.schedule.dwell_s);
@@ -119,9 +122,11 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
   });
 }
 
-// The estimator names its fields by struct member; the file spells one of them in degrees.
+// The estimator names its fields by struct member; the file spells two of them in degrees.
 std::string file_field(const std::string& estimator_field) {
-  return estimator_field == "schedule.amplitude_rad" ? "schedule.amplitude_deg" : estimator_field;
+  if (estimator_field == "schedule.amplitude_rad") return "schedule.amplitude_deg";
+  if (estimator_field == "geometry.landing_sigma_rad") return "geometry.landing_sigma_deg";
+  return estimator_field;
 }
 
 }  // namespace

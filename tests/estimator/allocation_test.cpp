@@ -13,11 +13,13 @@
 namespace driftless::est {
 namespace {
 
-// `temperature_coefficient_sigma` < 0 keeps the configuration's default.
+// `temperature_coefficient_sigma` or `landing_sigma_rad` < 0 keeps the configuration's default.
 template <typename Scalar>
-void expect_no_allocation_per_step(double temperature_coefficient_sigma = -1.0) {
+void expect_no_allocation_per_step(double temperature_coefficient_sigma = -1.0, double landing_sigma_rad = -1.0) {
   test::SyntheticUnit unit;
   unit.config = test::test_config();
+  unit.landing_spread_rad = 0.003;
+  if (landing_sigma_rad >= 0.0) unit.config.geometry.landing_sigma_rad = landing_sigma_rad;
   if (temperature_coefficient_sigma >= 0.0) {
     unit.config.gyro.temperature_coefficient_sigma = temperature_coefficient_sigma;
     unit.config.accel.temperature_coefficient_sigma = temperature_coefficient_sigma;
@@ -67,6 +69,14 @@ TEST(EstimatorAllocation, TemperatureStatesAllocateNothing) {
 TEST(EstimatorAllocation, WithoutTemperatureStatesAllocatesNothing) {
   expect_no_allocation_per_step<double>(0.0);
   expect_no_allocation_per_step<float>(0.0);
+}
+TEST(EstimatorAllocation, EveryFilterLayoutAllocatesNothing) {
+  for (const double temperature_sigma : {0.0, 1e-3}) {
+    for (const double landing_sigma : {0.0, 0.002}) {
+      expect_no_allocation_per_step<double>(temperature_sigma, landing_sigma);
+      expect_no_allocation_per_step<float>(temperature_sigma, landing_sigma);
+    }
+  }
 }
 
 }  // namespace

@@ -74,6 +74,9 @@ TEST(EstimatorBiasFilter, SigmaMatchesAnalyticSteadyStateWithin10Percent) {
   unit.config.schedule = {.dwell_s = 1.0, .transit_s = 0.2, .settle_s = 0.3, .amplitude_rad = std::acos(-1.0) / 2};
   unit.config.gyro.bias_random_walk = {1e-6, 1e-6};
   unit.config.accel.bias_random_walk = {1e-4, 1e-4};
+  // The analytic figure is for biases alone: a landing estimate per move shares what the
+  // accelerometers see across the servo axes (landing_angle_test.cpp).
+  unit.config.geometry.landing_sigma_rad = 0.0;
   unit.gyro_bias_walk = 1e-6;
   unit.accel_bias_walk = 1e-4;
   Estimator<double> estimator(unit.config);

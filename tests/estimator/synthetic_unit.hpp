@@ -25,6 +25,9 @@ struct SyntheticUnit {
   std::array<double, 2> temp_rate_cps{0.0, 0.0};
   std::array<Eigen::Vector3d, 2> gyro_temp_coeff{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> accel_temp_coeff{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  // Each servo comes to rest this far (uniform ±) from its command, afresh on every move.
+  double landing_spread_rad = 0.0;
+  std::array<double, 2> landing_rad{};  // the current landing error of each servo
   std::mt19937_64 rng{12345};
   std::normal_distribution<double> normal{0.0, 1.0};
 
@@ -51,7 +54,8 @@ struct SyntheticUnit {
     return accel_bias[sensor] + accel_temp_coeff[sensor] * (temperature(sensor, t) - temp_start_c[sensor]);
   }
 
-  // The sample at schedule time t with the servos exactly at their commanded angles.
+  // The sample at schedule time t, each servo at its commanded angle plus its landing error
+  // (settled at once: the estimator does not use a servo in transit).
   est::DualImuSample sample(double t, double dt) {
     const est::ScheduleState state = est::schedule_at(config.schedule, t);
     est::DualImuSample s;
@@ -59,15 +63,25 @@ struct SyntheticUnit {
     for (int i = 0; i < 2; ++i) {
       const auto k = static_cast<std::size_t>(i);
       s.command_rad[k] = state.command_rad[k];
-      const Eigen::Matrix3d r = rotation(i, state.command_rad[k]);
+      if (landing_spread_rad > 0.0 && (!started_ || state.command_rad[k] != last_command_[k])) {
+        landing_rad[k] = landing_spread_rad * (2.0 * uniform(rng) - 1.0);
+        last_command_[k] = state.command_rad[k];
+      }
+      const Eigen::Matrix3d r = rotation(i, state.command_rad[k] + landing_rad[k]);
       if (gyro_bias_walk > 0.0) gyro_bias[k] += walk_step(gyro_bias_walk, dt);
       if (accel_bias_walk > 0.0) accel_bias[k] += walk_step(accel_bias_walk, dt);
       s.gyro_radps[k] = r.transpose() * body_rate + gyro_bias_at(k, t) + noise(config.gyro.noise_density[k], dt);
       s.accel_mps2[k] = r.transpose() * specific_force + accel_bias_at(k, t) + noise(config.accel.noise_density[k], dt);
       s.temp_c[k] = temperature(k, t);
     }
+    started_ = true;
     return s;
   }
+
+ private:
+  std::uniform_real_distribution<double> uniform{0.0, 1.0};
+  bool started_ = false;
+  std::array<double, 2> last_command_{};
 };
 
 // The same sample in another scalar type (the float build is fed what the double build is).

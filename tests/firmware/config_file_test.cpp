@@ -29,6 +29,7 @@ TEST(FirmwareConfigFile, ShippedFileLoadsAndMatchesTheCodeDefaults) {
   EXPECT_EQ(c.estimator.accel.initial_sigma, defaults.estimator.accel.initial_sigma);
   EXPECT_EQ(c.estimator.geometry.axis[0], defaults.estimator.geometry.axis[0]);
   EXPECT_EQ(c.estimator.geometry.axis[1], defaults.estimator.geometry.axis[1]);
+  EXPECT_NEAR(c.estimator.geometry.landing_sigma_rad, defaults.estimator.geometry.landing_sigma_rad, 1e-15);
   EXPECT_EQ(c.imu.address, defaults.imu.address);
   EXPECT_EQ(c.imu.dlpf_cfg, defaults.imu.dlpf_cfg);
   EXPECT_EQ(c.servo.channel, defaults.servo.channel);
@@ -84,6 +85,13 @@ TEST(FirmwareConfigFile, EstimatorValidationErrorsPointAtTheFileLine) {
   const ConfigLoad amplitude = load_config_text("[schedule]\namplitude_deg = -5\n", "a.toml");
   ASSERT_NE(find_issue(amplitude, "schedule.amplitude_deg"), nullptr);
   EXPECT_EQ(find_issue(amplitude, "schedule.amplitude_deg")->line, 2);
+
+  for (const char* text : {"[geometry]\nlanding_sigma_deg = -0.1\n", "[geometry]\nlanding_sigma_deg = 5\n"}) {
+    const ConfigLoad landing = load_config_text(text, "l.toml");
+    EXPECT_FALSE(landing.config.has_value()) << text;
+    ASSERT_NE(find_issue(landing, "geometry.landing_sigma_deg"), nullptr) << text;
+    EXPECT_EQ(find_issue(landing, "geometry.landing_sigma_deg")->line, 2);
+  }
 }
 
 TEST(FirmwareConfigFile, SampleRateMustBeOneTheChipMakes) {
@@ -98,6 +106,15 @@ TEST(FirmwareConfigFile, AmplitudeIsReadInDegrees) {
   const ConfigLoad load = load_config_text("[schedule]\namplitude_deg = 45\n", "a.toml");
   ASSERT_TRUE(load.config.has_value());
   EXPECT_NEAR(load.config->estimator.schedule.amplitude_rad, 0.7853981633974483, 1e-15);
+}
+
+TEST(FirmwareConfigFile, LandingSigmaIsReadInDegreesAndZeroTurnsItOff) {
+  const ConfigLoad load = load_config_text("[geometry]\nlanding_sigma_deg = 0.5\n", "l.toml");
+  ASSERT_TRUE(load.config.has_value());
+  EXPECT_NEAR(load.config->estimator.geometry.landing_sigma_rad, 0.5 * 0.017453292519943295, 1e-15);
+  const ConfigLoad off = load_config_text("[geometry]\nlanding_sigma_deg = 0\n", "l.toml");
+  ASSERT_TRUE(off.config.has_value());
+  EXPECT_EQ(off.config->estimator.geometry.landing_sigma_rad, 0.0);
 }
 
 TEST(FirmwareConfigFile, MissingFileIsAClearError) {

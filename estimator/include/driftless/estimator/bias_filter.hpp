@@ -1,9 +1,10 @@
 #pragma once
-// The bias filter the estimator runs for one quantity (gyro or accelerometer): one of the two
+// The bias filter the estimator runs for one quantity (gyro or accelerometer): one of the
 // fixed-size filters of fixed_bias_filter.hpp, chosen once from the configuration. With
-// temperature_coefficient_sigma > 0 it is the 12-state filter with a temperature coefficient per
-// bias, otherwise the 6-state one. Every call goes to that filter; no heap.
+// temperature_coefficient_sigma > 0 each bias has a temperature coefficient (12 states, else 6);
+// with a landing σ > 0 two landing-angle states follow. Every call goes to that filter; no heap.
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 
 #include "driftless/estimator/bias_filter_config.hpp"
@@ -19,22 +20,36 @@ class BiasFilter {
   using Mat3 = Mat3T<Scalar>;
   using Vec6 = Vec6T<Scalar>;
   using Mat6 = Mat6T<Scalar>;
-  using Biases = FixedBiasFilter<Scalar, false>;
-  using BiasesWithTemperature = FixedBiasFilter<Scalar, true>;
-  using Filters = std::variant<Biases, BiasesWithTemperature>;
+  using Biases = FixedBiasFilter<Scalar, false, false>;
+  using BiasesWithTemperature = FixedBiasFilter<Scalar, true, false>;
+  using BiasesWithLanding = FixedBiasFilter<Scalar, false, true>;
+  using BiasesWithTemperatureAndLanding = FixedBiasFilter<Scalar, true, true>;
+  using Filters = std::variant<Biases, BiasesWithTemperature, BiasesWithLanding, BiasesWithTemperatureAndLanding>;
+  using LandingColumns = typename Biases::LandingColumns;
 
-  // `sample_interval_s` sets the per-sample measurement variance from the noise densities.
-  BiasFilter(const BiasFilterConfig& config, double sample_interval_s);
+  // `sample_interval_s` sets the per-sample measurement variance from the noise densities;
+  // `landing_sigma_rad` > 0 adds the landing-angle states with that σ per move.
+  BiasFilter(const BiasFilterConfig& config, double sample_interval_s, double landing_sigma_rad = 0.0);
 
   void reset() { visit([](auto& f) { f.reset(); }); }
   void predict(Scalar dt_s) { visit([dt_s](auto& f) { f.predict(dt_s); }); }
   // See FixedBiasFilter::observe_temperature.
   void observe_temperature(int sensor, Scalar temp_c) { visit([&](auto& f) { f.observe_temperature(sensor, temp_c); }); }
-  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2) {
-    return visit([&](auto& f) { return f.update(difference, r1, r2); });
+  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+                    const LandingColumns& landing_columns = LandingColumns::Zero()) {
+    return visit([&](auto& f) { return f.update(difference, r1, r2, landing_columns); });
   }
+  void renew_landing(int sensor) { visit([sensor](auto& f) { f.renew_landing(sensor); }); }
 
-  bool has_temperature_coefficients() const { return std::holds_alternative<BiasesWithTemperature>(filter_); }
+  bool has_temperature_coefficients() const {
+    return visit([](const auto& f) { return std::decay_t<decltype(f)>::kTemperatureCoefficients; });
+  }
+  bool has_landing_angles() const {
+    return visit([](const auto& f) { return std::decay_t<decltype(f)>::kLandingAngles; });
+  }
+  // δ̂_i and its σ, rad (zero without landing angles).
+  Scalar landing_angle(int sensor) const { return visit([sensor](const auto& f) { return f.landing_angle(sensor); }); }
+  Scalar landing_sigma(int sensor) const { return visit([sensor](const auto& f) { return f.landing_sigma(sensor); }); }
   // The current biases [b1 + k1ΔT1; b2 + k2ΔT2] and their covariance.
   Vec6 state() const { return visit([](const auto& f) { return f.state(); }); }
   Mat6 covariance() const { return visit([](const auto& f) { return f.covariance(); }); }
@@ -61,7 +76,7 @@ class BiasFilter {
     return std::visit(std::forward<Call>(call), filter_);
   }
 
-  static Filters make(const BiasFilterConfig& config, double sample_interval_s);
+  static Filters make(const BiasFilterConfig& config, double sample_interval_s, double landing_sigma_rad);
 
   Filters filter_;
 };

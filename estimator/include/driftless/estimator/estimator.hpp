@@ -1,7 +1,7 @@
 #pragma once
 // One DriftLess estimator step per dual-IMU sample: correct each sensor with its calibration
 // (scale, misalignment, g-sensitivity), de-rotate both with their commanded angles (or the
-// calibrated end-point rotations), difference them, predict both bias filters every sample and update them only while
+// calibrated end-point rotations) plus the estimated landing errors, difference them, predict both bias filters every sample and update them only while
 // both sensors are settled, then combine the corrected signals. No heap, no I/O.
 #include <array>
 #include <cstdint>
@@ -84,7 +84,12 @@ class Estimator {
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;
   void advance_time(double t_s);
+  // The settle state, and a fresh landing for every servo whose command changed.
+  void follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad);
   void observe_temperature(int sensor, const Sample& sample);
+  // R_i at the commanded angle plus the estimated landing error.
+  Mat3T<Scalar> to_body(int sensor, Scalar command_rad) const;
+  typename BiasFilter<Scalar>::LandingColumns landing_columns(const std::array<Vec3T<Scalar>, kSensorCount>& accel_b) const;
 
   bool has_previous_ = false;
   double previous_t_s_ = 0.0;

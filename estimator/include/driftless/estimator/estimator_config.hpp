@@ -33,6 +33,11 @@ struct EstimatorConfig {
   std::uint32_t calibration_id = 0;  // 0: uncalibrated
 };
 
+// The landing σ the accelerometer filter runs with: geometry.landing_sigma_rad once both servos'
+// end points are calibrated, else 0. The σ describes the scatter about a measured end point; an
+// uncalibrated servo is off by its ±1–3° accuracy, which no per-move prior of 0.1° can cover.
+double landing_sigma_in_use(const EstimatorConfig& config);
+
 // Loads a calibration into a configuration: per-sensor corrections, end-point rotations, id.
 void apply_calibration(const Calibration& calibration, EstimatorConfig& config);
 

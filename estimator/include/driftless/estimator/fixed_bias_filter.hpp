@@ -8,6 +8,15 @@
 // x = [b1; b2; k1; k2] in R¹² and H = [R1, −R2, R1ΔT1, −R2ΔT2]. T_i,ref is sensor i's temperature at
 // the first sample with a finite temperature after a reset. bias(), sigma(), state() and
 // covariance() always describe the current bias b + k·ΔT.
+//
+// With landing angles the state ends with δ = [δ1; δ2]: the angle by which each servo came to rest
+// beyond where the de-rotation believed it, about its own axis u_i. A servo lands somewhere new on
+// every move, so renew_landing() starts δ_i afresh (zero, the per-move variance, uncorrelated with
+// everything else) whenever servo i is commanded. The caller de-rotates with the commanded angle
+// plus landing_angle(i), so the difference carries only the remaining error:
+// y = R1 b1 − R2 b2 − (δ1 − δ̂1)(u1 × f) + (δ2 − δ̂2)(u2 × f), f the body-frame signal; its columns
+// in H are the `landing_columns` passed to update() (an extended Kalman filter whose nonlinearity,
+// the rotation, is evaluated at the estimate).
 #include <array>
 #include <cstdint>
 
@@ -16,16 +25,19 @@
 
 namespace driftless::est {
 
-template <typename Scalar, bool TemperatureCoefficients>
+template <typename Scalar, bool TemperatureCoefficients, bool LandingAngles = false>
 class FixedBiasFilter {
  public:
   // The state layout.
   static constexpr bool kTemperatureCoefficients = TemperatureCoefficients;
   static constexpr int kBiasOffset = 0;         // b1 (3), b2 (3)
   static constexpr int kCoefficientOffset = 6;  // k1 (3), k2 (3), with temperature coefficients only
-  static constexpr int kStates = TemperatureCoefficients ? 12 : 6;
+  static constexpr bool kLandingAngles = LandingAngles;
+  static constexpr int kLandingOffset = TemperatureCoefficients ? 12 : 6;  // δ1, δ2, with landing angles only
+  static constexpr int kStates = kLandingOffset + (LandingAngles ? 2 : 0);
   static constexpr int bias_offset(int sensor) { return kBiasOffset + 3 * sensor; }
   static constexpr int coefficient_offset(int sensor) { return kCoefficientOffset + 3 * sensor; }
+  static constexpr int landing_offset(int sensor) { return kLandingOffset + sensor; }
 
   using Vec3 = Vec3T<Scalar>;
   using Mat3 = Mat3T<Scalar>;
@@ -35,16 +47,23 @@ class FixedBiasFilter {
   using Covariance = Eigen::Matrix<Scalar, kStates, kStates>;
   using Jacobian = Eigen::Matrix<Scalar, 3, kStates>;
   using BiasMap = Eigen::Matrix<Scalar, 6, kStates>;
+  using LandingColumns = Eigen::Matrix<Scalar, 3, kSensorCount>;
 
-  // `measurement_variance`: per axis of y, from both sensors' noise densities and the sample interval.
-  FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance);
+  // `measurement_variance`: per axis of y, from both sensors' noise densities and the sample
+  // interval. `landing_variance`: of one servo's landing angle after a move (rad²; used only with
+  // landing angles).
+  FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance, Scalar landing_variance = Scalar(0));
 
   void reset();
   void predict(Scalar dt_s);
   // Sensor `sensor`'s die temperature for this sample, before update() and bias(). A NaN (no
   // reading) keeps the last finite ΔT. Does nothing without temperature coefficients.
   void observe_temperature(int sensor, Scalar temp_c);
-  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2);
+  // `landing_columns`: ∂y/∂δ, column i for servo i (ignored without landing angles).
+  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+                    const LandingColumns& landing_columns = LandingColumns::Zero());
+  // Servo `sensor` was commanded to move: wherever it lands is new (does nothing without landing angles).
+  void renew_landing(int sensor);
 
   // The current biases [b1 + k1ΔT1; b2 + k2ΔT2] and their covariance.
   Vec6 state() const;
@@ -55,6 +74,9 @@ class FixedBiasFilter {
   Vec3 temperature_coefficient(int sensor) const;
   Vec3 temperature_coefficient_sigma(int sensor) const;
   Scalar temperature_offset(int sensor) const { return delta_t_[static_cast<std::size_t>(sensor)]; }
+  // δ̂_i and its σ, rad (zero without landing angles).
+  Scalar landing_angle(int sensor) const;
+  Scalar landing_sigma(int sensor) const;
 
   std::uint32_t accepted_updates() const { return accepted_; }
   std::uint32_t rejected_updates() const { return rejected_; }
@@ -67,6 +89,7 @@ class FixedBiasFilter {
 
   BiasFilterConfig config_;
   Scalar measurement_variance_;
+  Scalar landing_variance_;
   State x_;
   Covariance p_;
   std::array<bool, kSensorCount> have_reference_{};
@@ -78,9 +101,13 @@ class FixedBiasFilter {
   int consecutive_rejections_ = 0;
 };
 
-extern template class FixedBiasFilter<double, false>;
-extern template class FixedBiasFilter<double, true>;
-extern template class FixedBiasFilter<float, false>;
-extern template class FixedBiasFilter<float, true>;
+extern template class FixedBiasFilter<double, false, false>;
+extern template class FixedBiasFilter<double, true, false>;
+extern template class FixedBiasFilter<double, false, true>;
+extern template class FixedBiasFilter<double, true, true>;
+extern template class FixedBiasFilter<float, false, false>;
+extern template class FixedBiasFilter<float, true, false>;
+extern template class FixedBiasFilter<float, false, true>;
+extern template class FixedBiasFilter<float, true, true>;
 
 }  // namespace driftless::est

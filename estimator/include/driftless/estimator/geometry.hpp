@@ -27,6 +27,12 @@ struct Geometry {
   std::array<Eigen::Vector3d, kSensorCount> axis{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
   std::array<Eigen::Matrix3d, kSensorCount> mounting{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<std::optional<EndpointCalibration>, kSensorCount> endpoints{};  // empty: nominal
+  // σ of where a servo comes to rest about its axis, afresh on every move (its repeatability;
+  // backlash that depends on the approach adds to it). > 0, with both servos' end points
+  // calibrated: the accelerometer filter estimates each landing and both signals are de-rotated
+  // with it; 0 (or uncalibrated end points): the end points are taken as exact.
+  // Default 0.115°: a hobby servo's ±0.2° repeatability as a uniform spread (0.2°/√3).
+  double landing_sigma_rad = 0.115 * 3.14159265358979323846 / 180.0;
 };
 
 // Rot(u, θ), the rotation by θ about the unit axis u (right-hand rule; no mounting: sensor_to_body

@@ -14,12 +14,15 @@ class SettleTracker {
 
   std::array<bool, kSensorCount> update(double t_s, const std::array<double, kSensorCount>& command_rad);
   void reset() { started_ = false; }
+  // Whether sensor i's command changed at the last update() (the first command counts).
+  bool commanded(int sensor) const { return commanded_[static_cast<std::size_t>(sensor)]; }
 
  private:
   double settle_s_;
   bool started_ = false;
   std::array<double, kSensorCount> last_command_{};
   std::array<double, kSensorCount> changed_at_s_{};
+  std::array<bool, kSensorCount> commanded_{};
 };
 
 }  // namespace driftless::est
