@@ -100,7 +100,9 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
          "continuous input has none of it, while its samples at the sample rate alias), per axis. Bias error = the same for each sensor's bias "
          "estimate against the bias that filter should hold in its own coordinates: the corrected noise-free measurement minus "
          "the de-rotated true input, on samples where both sensors are settled (uncalibrated: the true bias plus what scale, "
-         "misalignment and end-point errors add at that end point; calibrated: the bias after the scale correction). "
+         "misalignment and end-point errors add at that end point; calibrated: the bias after the scale correction; with "
+         "landing estimates (calibrated, geometry.landing_sigma_deg > 0), de-rotated with the true angles, since the filter holds each "
+         "landing error apart from the biases). "
          "The oracle knows the true noise parameters, the true angle of every servo move and the unit's true calibration. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
          "honest). Time to < 10 °/h = the start of the first 100 s window (sliding in 10 s steps) after which every window's "
          "gyro residual norm stays below 10 °/h; for a scenario with a fault, measured up to the fault, and again from it.\n";

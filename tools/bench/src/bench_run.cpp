@@ -100,8 +100,13 @@ class Scorer final : public fw::SampleObserver {
         result_(result),
         oracle_config_(with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit))),
         oracle_(oracle_config_),
-        baseline_geometry_(config.estimator.geometry) {
+        baseline_geometry_(config.estimator.geometry),
+        landing_estimates_(est::landing_sigma_in_use(config.estimator) > 0.0),
+        firmware_at_true_angles_(config.estimator) {
     baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
+    // A filter that estimates every landing should hold the bias seen through the true rotation,
+    // not the one that also carries each move's landing error.
+    firmware_at_true_angles_.geometry = oracle_config_.geometry;
   }
 
   void attach(const fw::Superloop& loop) { loop_ = &loop; }
@@ -131,7 +136,9 @@ class Scorer final : public fw::SampleObserver {
     }
     score(Method::ours, t, out.gyro_radps, out.accel_mps2, scored_rate(tr), scored_force(tr));
     if (out.settled[0] && out.settled[1]) {
-      const EffectiveBias b = effective_bias(config_.estimator, unit_, {s.input.command_rad[0], s.input.command_rad[1]}, tr);
+      const EffectiveBias b = landing_estimates_
+                                  ? effective_bias(firmware_at_true_angles_, unit_, {tr.theta_rad[0], tr.theta_rad[1]}, tr)
+                                  : effective_bias(config_.estimator, unit_, {s.input.command_rad[0], s.input.command_rad[1]}, tr);
       score_bias(0, t, loop_->estimator(), b.gyro.data(), b.accel.data());
     }
     score_baselines(s, out, tr);
@@ -287,6 +294,8 @@ class Scorer final : public fw::SampleObserver {
   est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
   est::Geometry baseline_geometry_;
+  bool landing_estimates_;
+  est::EstimatorConfig firmware_at_true_angles_;  // the firmware's sensor corrections, the true end points
   TruthHistory truths_;
   std::array<std::vector<CommandEvent>, 2> events_;
   std::array<double, 2> last_command_{};
@@ -302,7 +311,7 @@ RunResult run_case(const RunSpec& spec) {
   RunResult result;
   result.spec = spec;
   if (!spec.scenario.unit.faults.empty()) result.fault_at_s = hal::to_seconds(spec.scenario.unit.faults.front().at);
-  fw::UnitConfig config;
+  fw::UnitConfig config = spec.firmware;
   if (spec.calibration) est::apply_calibration(*spec.calibration, config.estimator);
   sim::SimUnitConfig unit_config = spec.scenario.unit;
   unit_config.unit_seed = spec.unit_seed;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "driftless/estimator/calibration.hpp"
+#include "driftless/firmware/unit_config.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 #include "error_bins.hpp"
 
@@ -23,7 +24,8 @@ inline constexpr double kAllanBinS = 0.1;     // bins kept for the Allan deviati
 inline constexpr double kCalibrationS = 60.0;  // turn-on calibration length
 
 struct RunSpec {
-  sim::Scenario scenario;  // already scaled and varied
+  fw::UnitConfig firmware;  // the unit configuration; a fitted `calibration` replaces its calibration
+  sim::Scenario scenario;   // already scaled and varied
   std::string preset;
   std::string variant = "none";
   std::uint64_t seed = 1;       // the run: noise, in-run bias walks, servo repeatability

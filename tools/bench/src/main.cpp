@@ -20,6 +20,7 @@
 #include "bench_summary.hpp"
 #include "calibration_runs.hpp"
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/unit_config_step.hpp"
 #include "world_variants.hpp"
 
 namespace {
@@ -66,6 +67,8 @@ struct Settings {
   bool no_single = false;
   bool no_plot = false;
   std::string out_dir = "bench-out";
+  std::string config_path;  // empty: the firmware's defaults
+  fw::UnitConfig firmware;
   std::string command;  // as typed, for the report
   std::vector<std::string> modes;
 
@@ -87,6 +90,9 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_flag("--no-single", s.no_single, "skip the single-IMU baseline runs");
   app.add_flag("--no-plot", s.no_plot, "do not draw the Allan-deviation plots");
   app.add_option("--out", s.out_dir, "folder for bench.md, bench.json and the plots");
+  app.add_option("--config", s.config_path,
+                 "the unit configuration the scored runs use (the firmware's defaults without it; the calibration-rig "
+                 "runs always use the defaults)");
 }
 
 void check_modes(Settings& s) {
@@ -185,6 +191,7 @@ Plan plan_runs(const Settings& s, const UnitCalibrations& units) {
               // The single-IMU baseline does not depend on the firmware's calibration: run it once.
               if (single && (s.no_single || variant != "none" || mode != s.modes.front())) continue;
               bench::RunSpec spec;
+              spec.firmware = s.firmware;
               spec.scenario = scaled;
               spec.preset = preset_name;
               spec.variant = variant;
@@ -271,6 +278,7 @@ int write_report(const Settings& s, const UnitCalibrations& units, const Plan& p
 
 int benchmark(Settings& s) {
   check_modes(s);
+  s.firmware = cli::unit_config_or_stop(kProgram, s.config_path);
   const UnitCalibrations units = calibrate_units(s);
   const Plan plan = plan_runs(s, units);
   std::error_code ec;
