@@ -6,7 +6,7 @@
 namespace driftless::bench {
 namespace {
 
-constexpr std::array<WorldVariant, 11> kVariants{{
+constexpr std::array<WorldVariant, 14> kVariants{{
     {"none", "all error terms on (the preset as it is)"},
     {"no_g_sensitivity", "gyro g-sensitivity G = 0"},
     {"no_scale_misalignment", "scale factor and cross-axis C = I (gyro and accelerometer)"},
@@ -19,7 +19,12 @@ constexpr std::array<WorldVariant, 11> kVariants{{
     {"straight_and_level", "flight: one straight, level leg at the same speed (no turns, climbs), vibration kept"},
     {"same_sample_instants",
      "both chips on sensor 1's sample clock: same frequency and the same tick instants (SimUnitConfig::common_sample_clock)"},
+    {"servo_backlash", "each servo's gear train has 1° of play (the horn stays up to 0.5° behind the motor)"},
+    {"servo_backlash_2deg", "each servo's gear train has 2° of play (hobby servos: 0.5–2°)"},
+    {"double_repeatability", "each servo move lands within ±0.4° of its mean instead of ±0.2°"},
 }};
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void zero_scale(sim::TriadErrorSpec& t) {
   t.scale_nominal.setZero();
@@ -74,6 +79,12 @@ bool apply_one(std::string_view key, sim::SimUnitConfig& unit) {
       zero_scale(s.accel);
     } else if (key == "ideal_servo") {
       world.servos[i] = sim::servo_config(sim::UnitPreset::ideal);
+    } else if (key == "servo_backlash") {
+      world.servos[i].backlash_rad = 1.0 * kDeg;
+    } else if (key == "servo_backlash_2deg") {
+      world.servos[i].backlash_rad = 2.0 * kDeg;
+    } else if (key == "double_repeatability") {
+      world.servos[i].repeatability_rad *= 2.0;
     } else if (key == "no_vibration_coupling") {
       world.effects.vibration_coupling = false;
     } else if (key == "no_lever_arm") {
