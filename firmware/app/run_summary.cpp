@@ -67,6 +67,13 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
                      "commands {} applied, {} refused\n",
                      g.accepted_updates(), g.rejected_updates(), g.recoveries(), a.accepted_updates(), a.rejected_updates(),
                      a.recoveries(), loop.commands().counters().applied, loop.commands().counters().refused);
+  if (a.has_landing_angles()) {
+    constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+    out += fmt::format("  servo landings (beyond the calibrated end points, the current move): servo 1 {:+.3f}° ± {:.3f}°, "
+                       "servo 2 {:+.3f}° ± {:.3f}°\n",
+                       a.landing_angle(0) * kDegPerRad, a.landing_sigma(0) * kDegPerRad, a.landing_angle(1) * kDegPerRad,
+                       a.landing_sigma(1) * kDegPerRad);
+  }
   const std::optional<sim::TruthSample> none;
   const auto& truth = truth_window != nullptr ? truth_window->latest() : none;
   if (truth) {
