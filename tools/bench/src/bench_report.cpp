@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <vector>
@@ -47,6 +48,24 @@ void method_table(std::string& out, const CaseSummary& c) {
                        time_text(median_time(s.turn_on_s)), time_text(max_time(s.turn_on_s)));
     if (c.fault_at_s) out += fmt::format(" | {} / {}", time_text(median_time(s.recovery_s)), time_text(max_time(s.recovery_s)));
     out += " |\n";
+  }
+}
+
+// The estimators over kLongWindowS windows: all units together, and the worst single unit.
+void long_window_table(std::string& out, const CaseSummary& c) {
+  const MethodSummary& ours = c.methods[static_cast<std::size_t>(Method::ours)];
+  const MethodSummary& oracle = c.methods[static_cast<std::size_t>(Method::oracle)];
+  if (!ours.present || !oracle.present || ours.unit_gyro_long_dph.empty()) return;
+  const auto worst = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+  out += fmt::format("\nThe same residuals in {:.0f} s windows ({} per unit); worst unit = the largest of the units' own "
+                     "RMS norms.\n\n",
+                     kLongWindowS, ours.gyro_long_dph.windows / ours.unit_gyro_long_dph.size());
+  out += fmt::format("| method | gyro ‖·‖ °/h, {0:.0f} s | worst unit | accel ‖·‖ mg, {0:.0f} s | worst unit |\n", kLongWindowS);
+  out += "|---|---|---|---|---|\n";
+  for (const Method m : {Method::ours, Method::oracle}) {
+    const MethodSummary& s = c.methods[static_cast<std::size_t>(m)];
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", kMethodNames[static_cast<std::size_t>(m)], num(s.gyro_long_dph.norm(), 2),
+                       num(worst(s.unit_gyro_long_dph), 2), num(s.accel_long_mg.norm(), 3), num(worst(s.unit_accel_long_mg), 3));
   }
 }
 
@@ -114,6 +133,7 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
                        case_title(c), c.duration_s, c.seeds.size(), c.converged_after_s, c.pairs, c.pairing_drops,
                        c.max_truth_offset_ms, c.gyro_rejected, c.gyro_recoveries, c.accel_rejected, c.accel_recoveries);
     method_table(out, c);
+    long_window_table(out, c);
     bias_table(out, c);
   }
   bool any_variant = false;
@@ -150,10 +170,23 @@ std::string json_report(const ReportHeader& h, std::span<const CaseSummary> case
     for (std::size_t m = 0; m < kMethodCount; ++m) {
       const MethodSummary& s = c.methods[m];
       if (!s.present) continue;
+      std::string units_gyro, units_accel;
+      for (std::size_t u = 0; u < s.unit_gyro_long_dph.size(); ++u) {
+        if (u > 0) {
+          units_gyro += ", ";
+          units_accel += ", ";
+        }
+        units_gyro += json_number(s.unit_gyro_long_dph[u]);
+        units_accel += json_number(s.unit_accel_long_mg[u]);
+      }
       out += fmt::format("{}\n        \"{}\": {{\"gyro_residual_dph\": {}, \"accel_residual_mg\": {}, \"windows\": {}, "
-                         "\"turn_on_median_s\": {}, \"turn_on_worst_s\": {}, \"recovery_median_s\": {}}}",
+                         "\"turn_on_median_s\": {}, \"turn_on_worst_s\": {}, \"recovery_median_s\": {}, "
+                         "\"long_window_s\": {}, \"gyro_residual_long_dph\": {}, \"accel_residual_long_mg\": {}, "
+                         "\"unit_gyro_residual_long_dph\": [{}], \"unit_accel_residual_long_mg\": [{}]}}",
                          first ? "" : ",", kMethodKeys[m], json_vec(s.gyro_dph.rms), json_vec(s.accel_mg.rms), s.gyro_dph.windows,
-                         json_time(median_time(s.turn_on_s)), json_time(max_time(s.turn_on_s)), json_time(median_time(s.recovery_s)));
+                         json_time(median_time(s.turn_on_s)), json_time(max_time(s.turn_on_s)), json_time(median_time(s.recovery_s)),
+                         json_number(kLongWindowS), json_vec(s.gyro_long_dph.rms), json_vec(s.accel_long_mg.rms), units_gyro,
+                         units_accel);
       first = false;
     }
     out += "},\n      \"bias\": {";

@@ -15,8 +15,8 @@ constexpr double kMgPerMps2 = 1e3 / sim::units::kStandardGravity_mps2;
 struct RmsSum {
   Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
   std::size_t n = 0;
-  void add(const ErrorBins& bins, double from_s, double to_s, double scale) {
-    for (const Eigen::Vector3d& w : window_means(bins, kWindowS, from_s, to_s)) {
+  void add(const ErrorBins& bins, double from_s, double to_s, double scale, double window_s = kWindowS) {
+    for (const Eigen::Vector3d& w : window_means(bins, window_s, from_s, to_s)) {
       sum_sq += (w * scale).cwiseAbs2();
       ++n;
     }
@@ -42,7 +42,7 @@ CaseSummary summarize(std::span<const RunResult> runs) {
   c.duration_s = first.duration_s;
   c.converged_after_s = first.converged_after_s;
   c.fault_at_s = runs.front().fault_at_s;
-  std::array<RmsSum, kMethodCount> gyro, accel;
+  std::array<RmsSum, kMethodCount> gyro, accel, gyro_long, accel_long;
   std::array<std::array<RmsSum, 2>, 2> bias_gyro, bias_accel;
   std::array<std::array<double, 3>, 2> nees{};  // gyro sum, accel sum, count
   for (const RunResult& r : runs) {
@@ -78,6 +78,15 @@ CaseSummary summarize(std::span<const RunResult> runs) {
       s.present = true;
       gyro[m].add(t.gyro, r.spec.converged_after_s, end, kDphPerRadps);
       accel[m].add(t.accel, r.spec.converged_after_s, end, kMgPerMps2);
+      RmsSum unit_gyro, unit_accel;
+      unit_gyro.add(t.gyro, r.spec.converged_after_s, end, kDphPerRadps, kLongWindowS);
+      unit_accel.add(t.accel, r.spec.converged_after_s, end, kMgPerMps2, kLongWindowS);
+      gyro_long[m].add(t.gyro, r.spec.converged_after_s, end, kDphPerRadps, kLongWindowS);
+      accel_long[m].add(t.accel, r.spec.converged_after_s, end, kMgPerMps2, kLongWindowS);
+      if (unit_gyro.n > 0) {
+        s.unit_gyro_long_dph.push_back(unit_gyro.result().norm());
+        s.unit_accel_long_mg.push_back(unit_accel.result().norm());
+      }
       const double threshold = kTurnOnThresholdDph / kDphPerRadps;
       const double turn_on_end = r.fault_at_s ? *r.fault_at_s : end;
       s.turn_on_s.push_back(time_to_stay_below(t.gyro, kWindowS, threshold, 0.0, turn_on_end));
@@ -97,6 +106,8 @@ CaseSummary summarize(std::span<const RunResult> runs) {
   for (std::size_t m = 0; m < kMethodCount; ++m) {
     c.methods[m].gyro_dph = gyro[m].result();
     c.methods[m].accel_mg = accel[m].result();
+    c.methods[m].gyro_long_dph = gyro_long[m].result();
+    c.methods[m].accel_long_mg = accel_long[m].result();
   }
   for (std::size_t e = 0; e < 2; ++e) {
     for (std::size_t k = 0; k < 2; ++k) {

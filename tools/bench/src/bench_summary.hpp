@@ -14,6 +14,8 @@
 namespace driftless::bench {
 
 inline constexpr double kWindowS = 100.0;
+// The long windows: what a unit left alone for minutes keeps (issue 14's lab figures).
+inline constexpr double kLongWindowS = 480.0;
 inline constexpr double kTurnOnThresholdDph = 10.0;
 
 // RMS over windows and seeds of 100 s window means, per axis, in edge units (°/h or mg).
@@ -27,6 +29,10 @@ struct MethodSummary {
   bool present = false;
   AxisRms gyro_dph;
   AxisRms accel_mg;
+  AxisRms gyro_long_dph;  // the same over kLongWindowS windows
+  AxisRms accel_long_mg;
+  std::vector<double> unit_gyro_long_dph;  // per seed (unit): ‖·‖ of its own kLongWindowS RMS
+  std::vector<double> unit_accel_long_mg;
   std::vector<std::optional<double>> turn_on_s;  // per seed: time to stay below 10 °/h
   std::vector<std::optional<double>> recovery_s;  // per seed, after the scenario's fault
 };
