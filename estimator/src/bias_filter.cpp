@@ -3,13 +3,14 @@
 namespace driftless::est {
 template <typename Scalar>
 typename BiasFilter<Scalar>::Filters BiasFilter<Scalar>::make(const BiasFilterConfig& config, double sample_interval_s,
-                                                            double landing_sigma_rad) {
+                                                            std::array<double, kSensorCount> landing_sigma_rad) {
   const auto measurement_variance = static_cast<Scalar>(
       (config.noise_density[0] * config.noise_density[0] + config.noise_density[1] * config.noise_density[1]) /
       sample_interval_s);
-  const auto landing_variance = static_cast<Scalar>(landing_sigma_rad * landing_sigma_rad);
+  const std::array<Scalar, kSensorCount> landing_variance{static_cast<Scalar>(landing_sigma_rad[0] * landing_sigma_rad[0]),
+                                                          static_cast<Scalar>(landing_sigma_rad[1] * landing_sigma_rad[1])};
   const bool temperature = config.temperature_coefficient_sigma > 0.0;
-  if (landing_sigma_rad > 0.0) {
+  if (landing_sigma_rad[0] > 0.0 || landing_sigma_rad[1] > 0.0) {
     if (temperature) return Filters(std::in_place_index<3>, config, measurement_variance, landing_variance);
     return Filters(std::in_place_index<2>, config, measurement_variance, landing_variance);
   }
@@ -18,7 +19,8 @@ typename BiasFilter<Scalar>::Filters BiasFilter<Scalar>::make(const BiasFilterCo
 }
 
 template <typename Scalar>
-BiasFilter<Scalar>::BiasFilter(const BiasFilterConfig& config, double sample_interval_s, double landing_sigma_rad)
+BiasFilter<Scalar>::BiasFilter(const BiasFilterConfig& config, double sample_interval_s,
+                               std::array<double, kSensorCount> landing_sigma_rad)
     : filter_(make(config, sample_interval_s, landing_sigma_rad)) {}
 
 template class BiasFilter<double>;

@@ -69,6 +69,10 @@ std::uint32_t calibration_id(const Calibration& calibration) {
       hash_matrix(h, ends->sensor_to_body[end]);
     }
   }
+  // Only when present, so a file written before the field existed keeps its id.
+  for (const auto& sigma : calibration.landing_sigma_rad) {
+    if (sigma) hash_double(h, *sigma);
+  }
   return h == 0 ? 1u : h;  // 0 means "uncalibrated" on the wire
 }
 

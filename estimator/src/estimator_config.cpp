@@ -50,12 +50,15 @@ bool plausible_scale_matrix(const Eigen::Matrix3d& m) {
 void apply_calibration(const Calibration& calibration, EstimatorConfig& config) {
   config.sensor_calibration = calibration.sensors;
   config.geometry.endpoints = calibration.endpoints;
+  config.geometry.measured_landing_sigma_rad = calibration.landing_sigma_rad;
   config.calibration_id = calibration.id;
 }
 
-double landing_sigma_in_use(const EstimatorConfig& config) {
-  const bool calibrated = config.geometry.endpoints[0].has_value() && config.geometry.endpoints[1].has_value();
-  return calibrated ? config.geometry.landing_sigma_rad : 0.0;
+std::array<double, kSensorCount> landing_sigma_in_use(const EstimatorConfig& config) {
+  const Geometry& g = config.geometry;
+  const bool calibrated = g.endpoints[0].has_value() && g.endpoints[1].has_value();
+  if (!calibrated || !(g.landing_sigma_rad > 0.0)) return {0.0, 0.0};
+  return {g.measured_landing_sigma_rad[0].value_or(g.landing_sigma_rad), g.measured_landing_sigma_rad[1].value_or(g.landing_sigma_rad)};
 }
 
 int observability_rank(const Geometry& geometry, double amplitude_rad) {
@@ -92,6 +95,11 @@ std::vector<ConfigError> validate(const EstimatorConfig& c) {
   if (!(std::isfinite(c.geometry.landing_sigma_rad) && c.geometry.landing_sigma_rad >= 0.0 &&
         c.geometry.landing_sigma_rad <= kMaxLandingSigmaRad))
     errors.push_back({"geometry.landing_sigma_rad", "must be in [0, 3°] (0 turns the landing estimates off)"});
+  for (std::size_t i = 0; i < kSensorCount; ++i) {
+    const auto& measured = c.geometry.measured_landing_sigma_rad[i];
+    if (measured && !(std::isfinite(*measured) && *measured >= 0.0 && *measured <= kMaxLandingSigmaRad))
+      errors.push_back({"calibration." + indexed("servo", i) + ".landing_sigma_rad", "must be in [0, 3°]"});
+  }
 
   const auto& s = c.schedule;
   if (!positive_finite(s.dwell_s)) errors.push_back({"schedule.dwell_s", "must be a positive time in s"});

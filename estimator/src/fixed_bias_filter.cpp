@@ -8,7 +8,7 @@ namespace driftless::est {
 
 template <typename Scalar, bool T, bool L>
 FixedBiasFilter<Scalar, T, L>::FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance,
-                                               Scalar landing_variance)
+                                               std::array<Scalar, kSensorCount> landing_variance)
     : config_(config), measurement_variance_(measurement_variance), landing_variance_(landing_variance) {
   reset();
 }
@@ -23,7 +23,9 @@ void FixedBiasFilter<Scalar, T, L>::reset() {
     p_.diagonal().template segment<6>(kCoefficientOffset).setConstant(
         static_cast<Scalar>(config_.temperature_coefficient_sigma * config_.temperature_coefficient_sigma));
   }
-  if constexpr (L) p_.diagonal().template segment<kSensorCount>(kLandingOffset).setConstant(landing_variance_);
+  if constexpr (L) {
+    for (int i = 0; i < kSensorCount; ++i) p_(landing_offset(i), landing_offset(i)) = landing_variance_[static_cast<std::size_t>(i)];
+  }
   // A new reference with the coefficients forgotten: b alone is the bias at the next reading.
   have_reference_ = {false, false};
   delta_t_ = {Scalar(0), Scalar(0)};
@@ -77,7 +79,7 @@ void FixedBiasFilter<Scalar, T, L>::renew_landing(int sensor) {
     x_(i) = Scalar(0);
     p_.row(i).setZero();
     p_.col(i).setZero();
-    p_(i, i) = landing_variance_;
+    p_(i, i) = landing_variance_[static_cast<std::size_t>(sensor)];
   } else {
     static_cast<void>(sensor);
   }

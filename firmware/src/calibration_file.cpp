@@ -132,6 +132,11 @@ void read_document(const toml::table& root, const std::string& file, Calibration
       r.vector3(prefix + "_rotation_sigma_rad", c.endpoint_sigma[i].rotation_rad[end]);
     }
     c.calibration.endpoints[i] = ends;
+    if (t->contains("landing_sigma_rad")) {
+      double landing_sigma = 0.0;
+      r.number("landing_sigma_rad", landing_sigma);
+      c.calibration.landing_sigma_rad[i] = landing_sigma;
+    }
   }
 
   c.calibration.id = est::calibration_id(c.calibration);
@@ -252,6 +257,10 @@ std::string format_calibration_file(const CalibrationFile& file) {
       const std::string_view e = end_name(end);
       out += fmt::format("{}_angle_rad = {}\n{}_sensor_to_body = {}\n{}_rotation_sigma_rad = {}\n", e, number(ends.angle_rad[end]), e,
                          matrix(ends.sensor_to_body[end]), e, row3(file.endpoint_sigma[i].rotation_rad[end]));
+    }
+    if (const auto& landing_sigma = file.calibration.landing_sigma_rad[i]) {
+      out += "# where a move really comes to rest about the mean end point: one sigma per move\n";
+      out += fmt::format("landing_sigma_rad = {}\n", number(*landing_sigma));
     }
   }
   return out;

@@ -131,7 +131,7 @@ TEST(EstimatorLandingAngles, FloatBuildFindsTheLandingsToo) {
 TEST(EstimatorLandingAngles, AMoveForgetsTheLandingBeforeIt) {
   BiasFilterConfig config;
   const double sigma = 0.1 * kDeg;
-  BiasFilter<double> filter(config, 0.005, sigma);
+  BiasFilter<double> filter(config, 0.005, {sigma, sigma});
   ASSERT_TRUE(filter.has_landing_angles());
   // One sample that sees landing 1 strongly: δ̂1 moves and becomes correlated with the biases.
   BiasFilter<double>::LandingColumns columns = BiasFilter<double>::LandingColumns::Zero();
@@ -149,14 +149,31 @@ TEST(EstimatorLandingAngles, AMoveForgetsTheLandingBeforeIt) {
 
 TEST(EstimatorLandingAngles, OnlyCalibratedEndPointsGetLandingEstimates) {
   SyntheticUnit calibrated = unit_with_landings(kSpread, kSigma, false);
-  EXPECT_EQ(landing_sigma_in_use(calibrated.config), kSigma);
+  EXPECT_EQ(landing_sigma_in_use(calibrated.config), (std::array<double, 2>{kSigma, kSigma}));
   EXPECT_TRUE(Estimator<double>(calibrated.config).accel_filter().has_landing_angles());
   EstimatorConfig uncalibrated = calibrated.config;
   uncalibrated.geometry.endpoints[1].reset();
-  EXPECT_EQ(landing_sigma_in_use(uncalibrated), 0.0);
+  EXPECT_EQ(landing_sigma_in_use(uncalibrated), (std::array<double, 2>{0.0, 0.0}));
   EXPECT_FALSE(Estimator<double>(uncalibrated).accel_filter().has_landing_angles());
   // The gyro filter never has them: the accelerometers see a landing through gravity.
   EXPECT_FALSE(Estimator<double>(calibrated.config).gyro_filter().has_landing_angles());
+}
+
+TEST(EstimatorLandingAngles, TheCalibrationsMeasuredSpreadReplacesTheConfiguredOne) {
+  SyntheticUnit unit = unit_with_landings(kSpread, kSigma, false);
+  Calibration calibration;
+  calibration.endpoints = unit.config.geometry.endpoints;
+  calibration.landing_sigma_rad = {0.05 * kDeg, std::nullopt};
+  apply_calibration(calibration, unit.config);
+  EXPECT_EQ(landing_sigma_in_use(unit.config), (std::array<double, 2>{0.05 * kDeg, kSigma}));
+  // The configuration's 0 turns the estimates off whatever the calibration measured.
+  unit.config.geometry.landing_sigma_rad = 0.0;
+  EXPECT_EQ(landing_sigma_in_use(unit.config), (std::array<double, 2>{0.0, 0.0}));
+  EXPECT_FALSE(Estimator<double>(unit.config).accel_filter().has_landing_angles());
+  unit.config.geometry.landing_sigma_rad = kSigma;
+  calibration.landing_sigma_rad[1] = 5.0 * kDeg;
+  apply_calibration(calibration, unit.config);
+  EXPECT_FALSE(validate(unit.config).empty());
 }
 
 TEST(EstimatorLandingAngles, WithoutALandingSigmaThereAreNoLandingStates) {

@@ -36,6 +36,8 @@ CalibrationFile example() {
     f.residuals.accel_rest_rms_mps2[i] = 1e-3 * k;
     f.residuals.rest_windows[i] = 600;
   }
+  // Servo 2 as a file written before the fit reported the landing spread.
+  c.landing_sigma_rad = {0.0021, std::nullopt};
   c.id = est::calibration_id(c);
   f.created_utc = "2026-12-14T05:00:00Z";
   f.tool = "driftless-calibrate test";
@@ -74,9 +76,24 @@ TEST(CalibrationFile, WrittenFileReadsBackBitForBit) {
     EXPECT_EQ(back.endpoint_sigma[i].rotation_rad[1], original.endpoint_sigma[i].rotation_rad[1]);
     EXPECT_EQ(back.residuals.accel_rest_rms_mps2[i], original.residuals.accel_rest_rms_mps2[i]);
     EXPECT_EQ(back.residuals.rest_windows[i], 600);
+    EXPECT_EQ(back.calibration.landing_sigma_rad[i], original.calibration.landing_sigma_rad[i]);
   }
   EXPECT_EQ(back.recordings, original.recordings);
   EXPECT_EQ(back.created_utc, original.created_utc);
+}
+
+TEST(CalibrationFile, AFileWithoutLandingSpreadsKeepsItsId) {
+  CalibrationFile file = example();
+  const std::uint32_t with_spread = file.calibration.id;
+  file.calibration.landing_sigma_rad = {};
+  file.calibration.id = est::calibration_id(file.calibration);
+  EXPECT_NE(file.calibration.id, with_spread);
+  const std::string text = format_calibration_file(file);
+  EXPECT_EQ(text.find("landing_sigma_rad"), std::string::npos);
+  const CalibrationLoad load = load_calibration_text(text, "cal.toml");
+  ASSERT_TRUE(load.file) << (load.issues.empty() ? "" : format_issue(load.issues.front()));
+  EXPECT_EQ(load.file->calibration.id, file.calibration.id);
+  EXPECT_FALSE(load.file->calibration.landing_sigma_rad[0].has_value());
 }
 
 TEST(CalibrationFile, NegativeZeroAndWholeNumbersKeepTheId) {

@@ -101,7 +101,7 @@ class Scorer final : public fw::SampleObserver {
         oracle_config_(with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit))),
         oracle_(oracle_config_),
         baseline_geometry_(config.estimator.geometry),
-        landing_estimates_(est::landing_sigma_in_use(config.estimator) > 0.0),
+        landing_estimates_(est::landing_sigma_in_use(config.estimator) != std::array<double, 2>{0.0, 0.0}),
         firmware_at_true_angles_(config.estimator) {
     baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
     // A filter that estimates every landing should hold the bias seen through the true rotation,

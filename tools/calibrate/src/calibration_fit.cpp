@@ -49,6 +49,7 @@ CalibrationFit fit_calibration(const ProcedureData& data, const est::EstimatorCo
     ends.angle_rad = setup.end_angle_rad;
     ends.sensor_to_body = gyro.end_rotation;
     fit.file.calibration.endpoints[i] = ends;
+    fit.file.calibration.landing_sigma_rad[i] = accel.landing_sigma_rad;
 
     fw::SensorCalibrationSigma& sigma = fit.file.sigma[i];
     sigma.accel_scale_misalignment = accel.scale_sigma;

@@ -28,8 +28,9 @@ class BiasFilter {
   using LandingColumns = typename Biases::LandingColumns;
 
   // `sample_interval_s` sets the per-sample measurement variance from the noise densities;
-  // `landing_sigma_rad` > 0 adds the landing-angle states with that σ per move.
-  BiasFilter(const BiasFilterConfig& config, double sample_interval_s, double landing_sigma_rad = 0.0);
+  // `landing_sigma_rad` (per servo) > 0 adds the landing-angle states with that σ per move.
+  BiasFilter(const BiasFilterConfig& config, double sample_interval_s,
+             std::array<double, kSensorCount> landing_sigma_rad = {0.0, 0.0});
 
   void reset() { visit([](auto& f) { f.reset(); }); }
   void predict(Scalar dt_s) { visit([dt_s](auto& f) { f.predict(dt_s); }); }
@@ -76,7 +77,7 @@ class BiasFilter {
     return std::visit(std::forward<Call>(call), filter_);
   }
 
-  static Filters make(const BiasFilterConfig& config, double sample_interval_s, double landing_sigma_rad);
+  static Filters make(const BiasFilterConfig& config, double sample_interval_s, std::array<double, kSensorCount> landing_sigma_rad);
 
   Filters filter_;
 };

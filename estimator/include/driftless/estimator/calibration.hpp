@@ -28,6 +28,9 @@ struct Calibration {
   std::uint32_t id = 0;  // 0: uncalibrated
   std::array<SensorCalibration, kSensorCount> sensors{};
   std::array<std::optional<EndpointCalibration>, kSensorCount> endpoints{};
+  // Each servo's per-move landing spread (one σ, rad) as the fit measured it; absent in files
+  // written before the fit reported it.
+  std::array<std::optional<double>, kSensorCount> landing_sigma_rad{};
 };
 
 // The corrections as the estimator applies them per sample: f = K_a·m_a, ω = K_g·m_g − (K_g·G)·f.

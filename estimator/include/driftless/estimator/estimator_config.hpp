@@ -33,10 +33,12 @@ struct EstimatorConfig {
   std::uint32_t calibration_id = 0;  // 0: uncalibrated
 };
 
-// The landing σ the accelerometer filter runs with: geometry.landing_sigma_rad once both servos'
-// end points are calibrated, else 0. The σ describes the scatter about a measured end point; an
-// uncalibrated servo is off by its ±1–3° accuracy, which no per-move prior of 0.1° can cover.
-double landing_sigma_in_use(const EstimatorConfig& config);
+// The landing σ of each servo the accelerometer filter runs with: 0 for both unless both servos'
+// end points are calibrated and geometry.landing_sigma_rad > 0; then the σ the calibration
+// measured for that servo, or geometry.landing_sigma_rad where it measured none. The σ describes
+// the scatter about a measured end point; an uncalibrated servo is off by its ±1–3° accuracy,
+// which no per-move prior of 0.1° can cover.
+std::array<double, kSensorCount> landing_sigma_in_use(const EstimatorConfig& config);
 
 // Loads a calibration into a configuration: per-sensor corrections, end-point rotations, id.
 void apply_calibration(const Calibration& calibration, EstimatorConfig& config);

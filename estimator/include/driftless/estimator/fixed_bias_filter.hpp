@@ -50,9 +50,10 @@ class FixedBiasFilter {
   using LandingColumns = Eigen::Matrix<Scalar, 3, kSensorCount>;
 
   // `measurement_variance`: per axis of y, from both sensors' noise densities and the sample
-  // interval. `landing_variance`: of one servo's landing angle after a move (rad²; used only with
+  // interval. `landing_variance`: of each servo's landing angle after a move (rad²; used only with
   // landing angles).
-  FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance, Scalar landing_variance = Scalar(0));
+  FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance,
+                  std::array<Scalar, kSensorCount> landing_variance = {Scalar(0), Scalar(0)});
 
   void reset();
   void predict(Scalar dt_s);
@@ -89,7 +90,7 @@ class FixedBiasFilter {
 
   BiasFilterConfig config_;
   Scalar measurement_variance_;
-  Scalar landing_variance_;
+  std::array<Scalar, kSensorCount> landing_variance_;
   State x_;
   Covariance p_;
   std::array<bool, kSensorCount> have_reference_{};

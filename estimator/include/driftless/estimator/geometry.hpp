@@ -33,6 +33,9 @@ struct Geometry {
   // with it; 0 (or uncalibrated end points): the end points are taken as exact.
   // Default 0.115°: a hobby servo's ±0.2° repeatability as a uniform spread (0.2°/√3).
   double landing_sigma_rad = 0.115 * 3.14159265358979323846 / 180.0;
+  // What the calibration measured for each servo (Calibration::landing_sigma_rad); where present
+  // it replaces landing_sigma_rad > 0 for that servo.
+  std::array<std::optional<double>, kSensorCount> measured_landing_sigma_rad{};
 };
 
 // Rot(u, θ), the rotation by θ about the unit axis u (right-hand rule; no mounting: sensor_to_body
