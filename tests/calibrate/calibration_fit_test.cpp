@@ -81,8 +81,11 @@ TEST(CalibrateFit, RecoversTheSimulatedParametersWithinHonestSigmas) {
     collect(fit, sim, groups);
     // The landings' spread is estimated, not configured: uniform ±0.2° has σ = 0.2°/√3. About 20
     // dwells per sensor show their landing to the accelerometer, so the estimate scatters by ~10 %.
-    for (const SensorFitReport& r : fit.report) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const SensorFitReport& r = fit.report[i];
       EXPECT_NEAR(r.landing_sigma_rad / (o.servo_repeatability_deg * std::numbers::pi / 180.0 / std::sqrt(3.0)), 1.0, 0.35);
+      // The file carries it: the running estimator's prior for every landing of this servo.
+      EXPECT_EQ(fit.file.calibration.landing_sigma_rad[i], r.landing_sigma_rad);
     }
     if (seed == 1) std::fputs(format_fit_summary(fit).c_str(), stdout);
   }
@@ -153,6 +156,8 @@ TEST(CalibrateFit, WrittenFileLoadsBackIdentical) {
       EXPECT_EQ(back.calibration.endpoints[i]->sensor_to_body[e], fit.file.calibration.endpoints[i]->sensor_to_body[e]);
       EXPECT_EQ(back.endpoint_sigma[i].rotation_rad[e], fit.file.endpoint_sigma[i].rotation_rad[e]);
     }
+    ASSERT_TRUE(back.calibration.landing_sigma_rad[i]);
+    EXPECT_EQ(back.calibration.landing_sigma_rad[i], fit.file.calibration.landing_sigma_rad[i]);
     EXPECT_EQ(back.sigma[i].accel_scale_misalignment, fit.file.sigma[i].accel_scale_misalignment);
     EXPECT_EQ(back.sigma[i].gyro_scale_misalignment, fit.file.sigma[i].gyro_scale_misalignment);
     EXPECT_EQ(back.sigma[i].gyro_g_sensitivity, fit.file.sigma[i].gyro_g_sensitivity);
