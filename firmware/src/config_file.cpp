@@ -53,9 +53,12 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     r.vector3("axis2", e.geometry.axis[1]);
     r.matrix3("mounting1", e.geometry.mounting[0]);
     r.matrix3("mounting2", e.geometry.mounting[1]);
-    double landing_sigma_deg = e.geometry.landing_sigma_rad * 180.0 / std::numbers::pi;
-    r.number("landing_sigma_deg", landing_sigma_deg);
-    e.geometry.landing_sigma_rad = landing_sigma_deg * std::numbers::pi / 180.0;
+    // Converted only when given, so that a file without the key keeps the default to the bit.
+    if (r.has("landing_sigma_deg")) {
+      double landing_sigma_deg = 0.0;
+      r.number("landing_sigma_deg", landing_sigma_deg);
+      e.geometry.landing_sigma_rad = landing_sigma_deg * std::numbers::pi / 180.0;
+    }
   });
   section("schedule", [&](TableReader& r) {
     r.number("dwell_s", e.schedule.dwell_s);

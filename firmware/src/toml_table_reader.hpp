@@ -41,6 +41,7 @@ class TableReader {
   TableReader& operator=(const TableReader&) = delete;
 
   std::string field(std::string_view key) const { return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key); }
+  bool has(std::string_view key) const { return table_.contains(key); }
 
   void number(std::string_view key, double& out) {
     const toml::node* node = find(key);

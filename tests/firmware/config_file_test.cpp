@@ -112,6 +112,9 @@ TEST(FirmwareConfigFile, LandingSigmaIsReadInDegreesAndZeroTurnsItOff) {
   const ConfigLoad load = load_config_text("[geometry]\nlanding_sigma_deg = 0.5\n", "l.toml");
   ASSERT_TRUE(load.config.has_value());
   EXPECT_NEAR(load.config->estimator.geometry.landing_sigma_rad, 0.5 * 0.017453292519943295, 1e-15);
+  const ConfigLoad absent = load_config_text("[geometry]\naxis1 = [0, 0, 1]\n", "l.toml");
+  ASSERT_TRUE(absent.config.has_value());
+  EXPECT_EQ(absent.config->estimator.geometry.landing_sigma_rad, UnitConfig{}.estimator.geometry.landing_sigma_rad);
   const ConfigLoad off = load_config_text("[geometry]\nlanding_sigma_deg = 0\n", "l.toml");
   ASSERT_TRUE(off.config.has_value());
   EXPECT_EQ(off.config->estimator.geometry.landing_sigma_rad, 0.0);
