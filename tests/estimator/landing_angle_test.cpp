@@ -2,6 +2,7 @@
 // filter estimates where, and both signals are de-rotated with that estimate.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -44,6 +45,11 @@ struct RunResult {
   double accel_output_error_mps2 = 0.0;
   int landings_checked = 0;
   int landings_outside_3_sigma = 0;
+  std::array<double, 2> sigma_sum_rad{};  // of each servo's landing σ at the end of its dwells
+  std::array<double, 2> mean_sigma_rad() const {
+    const double n = landings_checked / 2.0;
+    return {sigma_sum_rad[0] / n, sigma_sum_rad[1] / n};
+  }
 };
 
 // Runs `seconds`; after `settled_s` scores the combined accelerometer output in kWindowS windows
@@ -77,6 +83,7 @@ RunResult run(SyntheticUnit& unit, double seconds, double settled_s = 60.0) {
       const double error = static_cast<double>(estimator.accel_filter().landing_angle(i)) - unit.landing_rad[static_cast<std::size_t>(i)];
       const double sigma = static_cast<double>(estimator.accel_filter().landing_sigma(i));
       ++result.landings_checked;
+      result.sigma_sum_rad[static_cast<std::size_t>(i)] += sigma;
       if (std::abs(error) > 3.0 * sigma) ++result.landings_outside_3_sigma;
     }
   }
@@ -92,6 +99,13 @@ TEST(EstimatorLandingAngles, EachLandingIsFoundWithinItsSigma) {
     // 3σ holds for 99.7 % of Gaussian errors; a few per cent outside would mean an overconfident σ.
     EXPECT_LE(r.landings_outside_3_sigma, r.landings_checked / 50)
         << r.landings_outside_3_sigma << " of " << r.landings_checked << (tilted ? " tilted" : " level");
+    // And found, not just covered by the prior: a dwell narrows each landing as far as gravity
+    // turns with it. Servo 2 turns ~9 m/s² of it either way; tilted, servo 1 only 3.6 m/s² (σ ≈ 0.6
+    // of the spread in a 1.5 s dwell at 50 Hz); level, servo 1 turns about gravity: nothing to see.
+    const std::array<double, 2> sigma = r.mean_sigma_rad();
+    EXPECT_LT(sigma[1], kSigma / 3.0) << (tilted ? "tilted" : "level");
+    if (tilted) EXPECT_LT(sigma[0], 0.75 * kSigma);
+    else EXPECT_GT(sigma[0], 0.9 * kSigma);
   }
 }
 
