@@ -78,7 +78,9 @@ void Estimator<Scalar>::advance_time(double t_s) {
   has_previous_ = true;
   previous_t_s_ = t_s;
   // A non-positive interval carries no time for the bias to wander; a long gap really did pass.
-  if (dt > 0.0) {
+  // A jump beyond kMaxPredictGapS (or a non-finite time) is a damaged time stamp, not a gap: to
+  // predict over it would leave P infinite for the rest of the run.
+  if (dt > 0.0 && dt <= kMaxPredictGapS) {
     gyro_.predict(static_cast<Scalar>(dt));
     accel_.predict(static_cast<Scalar>(dt));
   }

@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace driftless::est {
@@ -12,25 +13,50 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::string indexed(const std::string& field, std::size_t i) { return field + std::to_string(i + 1); }
 
-void check_filter(const BiasFilterConfig& f, const std::string& prefix, std::vector<ConfigError>& errors) {
+// "34.9066 rad/s/√Hz (the largest full-scale range)"; the estimator has no fmt, and its
+// six significant digits are what a person reads.
+std::string fmt_bound(double value, const char* unit, const char* per) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return std::string(text) + " " + unit + per + " (the part's largest full-scale range)";
+}
+
+// The filter squares these and multiplies them by the sample rate, in float on a microcontroller.
+// Bounding them by the largest full-scale range of the part (and the noise density from below)
+// keeps every product finite and non-zero; anything outside is a unit mistake, not a sensor.
+struct FilterBounds {
+  double full_scale;  // the part's largest range, in the filter's units (rad/s or m/s²)
+  const char* unit;
+};
+constexpr FilterBounds kGyroBounds{2000.0 * 3.14159265358979323846 / 180.0, "rad/s"};
+constexpr FilterBounds kAccelBounds{16.0 * 9.80665, "m/s²"};
+constexpr double kMinNoiseDensity = 1e-10;  // far below any MEMS part; keeps R away from zero
+
+bool within(double v, double min, double max) { return std::isfinite(v) && v >= min && v <= max; }
+
+void check_filter(const BiasFilterConfig& f, const std::string& prefix, const FilterBounds& bounds,
+                  std::vector<ConfigError>& errors) {
+  const double top = bounds.full_scale;
+  const auto at_most = [&](const char* per) { return fmt_bound(top, bounds.unit, per); };
   for (std::size_t i = 0; i < kSensorCount; ++i) {
-    if (!positive_finite(f.noise_density[i]))
-      errors.push_back({indexed(prefix + ".noise_density", i), "must be a positive number (units/√Hz)"});
-    if (!(std::isfinite(f.bias_random_walk[i]) && f.bias_random_walk[i] >= 0.0))
-      errors.push_back({indexed(prefix + ".bias_random_walk", i), "must be zero or positive (units/s/√Hz)"});
+    if (!within(f.noise_density[i], kMinNoiseDensity, top))
+      errors.push_back({indexed(prefix + ".noise_density", i), "must be from 1e-10 to " + at_most("/√Hz")});
+    if (!within(f.bias_random_walk[i], 0.0, top))
+      errors.push_back({indexed(prefix + ".bias_random_walk", i), "must be from 0 to " + at_most("/s/√Hz")});
   }
-  if (!(std::isfinite(f.bias_correlation_time_s) && f.bias_correlation_time_s >= 0.0))
-    errors.push_back({prefix + ".bias_correlation_time_s", "must be zero (random walk) or a positive time in s"});
-  if (!positive_finite(f.initial_sigma)) errors.push_back({prefix + ".initial_sigma", "must be positive"});
+  // Its steady variance k²·τ/2 must stay finite in float; 1e9 s is 32 years, longer than any run.
+  if (!within(f.bias_correlation_time_s, 0.0, 1e9))
+    errors.push_back({prefix + ".bias_correlation_time_s", "must be zero (random walk) or a time up to 1e9 s"});
+  if (!(positive_finite(f.initial_sigma) && f.initial_sigma <= top))
+    errors.push_back({prefix + ".initial_sigma", "must be above 0 and at most " + at_most("")});
   if (!positive_finite(f.gate_chi2)) errors.push_back({prefix + ".gate_chi2", "must be positive"});
   if (f.max_consecutive_rejections < 1)
     errors.push_back({prefix + ".max_consecutive_rejections", "must be at least 1"});
-  if (!(std::isfinite(f.recovery_sigma) && f.recovery_sigma >= 0.0))
-    errors.push_back({prefix + ".recovery_sigma", "must be zero or positive"});
-  if (!(std::isfinite(f.temperature_coefficient_sigma) && f.temperature_coefficient_sigma >= 0.0))
-    errors.push_back({prefix + ".temperature_coefficient_sigma", "must be zero (off) or positive (units/°C)"});
-  if (!(std::isfinite(f.temperature_coefficient_walk) && f.temperature_coefficient_walk >= 0.0))
-    errors.push_back({prefix + ".temperature_coefficient_walk", "must be zero or positive (units/°C/√s)"});
+  if (!within(f.recovery_sigma, 0.0, top)) errors.push_back({prefix + ".recovery_sigma", "must be from 0 to " + at_most("")});
+  if (!within(f.temperature_coefficient_sigma, 0.0, top))
+    errors.push_back({prefix + ".temperature_coefficient_sigma", "must be from 0 (off) to " + at_most("/°C")});
+  if (!within(f.temperature_coefficient_walk, 0.0, top))
+    errors.push_back({prefix + ".temperature_coefficient_walk", "must be from 0 to " + at_most("/°C/√s")});
 }
 
 bool is_rotation(const Eigen::Matrix3d& m) {
@@ -120,8 +146,8 @@ std::vector<ConfigError> validate(const EstimatorConfig& c) {
                             " of 6): the rotation axes must not be parallel"});
   }
 
-  check_filter(c.gyro, "gyro", errors);
-  check_filter(c.accel, "accel", errors);
+  check_filter(c.gyro, "gyro", kGyroBounds, errors);
+  check_filter(c.accel, "accel", kAccelBounds, errors);
   for (std::size_t i = 0; i < kSensorCount; ++i) {
     const SensorCalibration& cal = c.sensor_calibration[i];
     const std::string sensor = "calibration." + indexed("sensor", i) + ".";

@@ -61,7 +61,8 @@ void FixedBiasFilter<Scalar, T, L>::predict(Scalar dt_s) {
       x_.template segment<3>(first) *= phi;
       p_.template middleRows<3>(first) *= phi;
       p_.template middleCols<3>(first) *= phi;
-      p_.diagonal().template segment<3>(first).array() += steady_variance * (Scalar(1) - phi * phi);
+      // 1 − φ² as −expm1(−2·dt/τ): in float, φ rounds to 1 for τ beyond a few hours at 1 kHz.
+      p_.diagonal().template segment<3>(first).array() += steady_variance * -std::expm1(Scalar(-2) * dt_s / tau);
     } else {
       p_.diagonal().template segment<3>(first).array() += k * k * dt_s;
     }

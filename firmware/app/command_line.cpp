@@ -1,6 +1,7 @@
 #include "command_line.hpp"
 
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 
 namespace driftless::app {
@@ -18,7 +19,8 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_option("--config", o.config_path, "unit configuration file (TOML); built-in defaults when absent");
   cli.add_option("--scenario", o.scenario, "simulated situation: " + cli::join(sim::scenario_names()));
   cli.add_option("--preset", o.preset, "simulated sensor grade: " + cli::join(sim::preset_names()));
-  cli.add_option("--duration", o.duration_s, "seconds of unit time (simulated: the scenario's length; hardware: forever)");
+  cli.add_option("--duration", o.duration_s, "seconds of unit time (simulated: the scenario's length; hardware: forever)")
+      ->check(cli::positive_number());
   cli.add_option("--seed", o.seed, "seed of the simulated unit (same seed, same bytes)");
   cli.add_option("--unit-seed", o.unit_seed,
                  "simulated unit only: draw the unit's fixed errors from this seed and the noise from --seed, so a "

@@ -59,7 +59,7 @@ double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit) {
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO) != 0;
   double next_progress_s = 0.5;
   hal::MonotonicClock& clock = unit.clock();
-  const hal::TimeNs end = o.duration_s > 0.0 ? loop.boot_time() + hal::from_seconds(o.duration_s) : INT64_MAX;
+  const hal::TimeNs end = o.duration_s > 0.0 ? hal::deadline_after(loop.boot_time(), o.duration_s) : INT64_MAX;
   while (g_stop == 0 && clock.now() < end) {
     loop.iterate();
     if (show_progress && wall_seconds() >= next_progress_s) {

@@ -46,7 +46,6 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
     throw cli::Stop{cli::kBadCommandLine,
                     "unknown --scenario '" + o.scenario + "'; choose one of " + cli::join(sim::scenario_names())};
   if (o.duration_s < 0.0) o.duration_s = scenario->default_duration_s;
-  if (o.duration_s == 0.0) throw cli::Stop{cli::kBadCommandLine, "--duration must be positive for the simulated unit"};
   scenario->unit.unit_seed = o.unit_seed;
   return scenario;
 }

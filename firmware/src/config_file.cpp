@@ -163,9 +163,11 @@ std::vector<ConfigIssue> validate_unit_config(const UnitConfig& c, const std::st
     if (c.servo.pulse_at_minus_end_us[i] == c.servo.pulse_at_plus_end_us[i])
       add("servo.pulse_at_plus_end_us" + n, "must differ from servo.pulse_at_minus_end_us" + n);
   }
-  if (!(c.link.bias_rate_hz > 0.0 && c.link.bias_rate_hz <= c.estimator.sample_rate_hz))
-    add("link.bias_rate_hz", "must be positive and at most the sample rate");
-  if (!(c.link.status_rate_hz > 0.0 && c.link.status_rate_hz <= 50.0)) add("link.status_rate_hz", "must be in (0, 50] Hz");
+  // Below 0.01 Hz (one message per 100 s) a stream is no longer watched live, and the
+  // decimations computed from these rates would leave the integers.
+  if (!(c.link.bias_rate_hz >= 0.01 && c.link.bias_rate_hz <= c.estimator.sample_rate_hz))
+    add("link.bias_rate_hz", "must be from 0.01 Hz to the sample rate");
+  if (!(c.link.status_rate_hz >= 0.01 && c.link.status_rate_hz <= 50.0)) add("link.status_rate_hz", "must be from 0.01 to 50 Hz");
 
   for (const est::ConfigError& e : est::validate(c.estimator)) add(file_field(e.field), e.message);
   return issues;

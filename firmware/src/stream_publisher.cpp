@@ -55,7 +55,7 @@ StreamRates stream_rates_from(const UnitConfig& config) {
   StreamRates r;
   r.highres_decimation = config.link.highres_decimation;
   r.raw_decimation = config.link.raw_decimation;
-  r.bias_decimation = std::max(1, static_cast<int>(std::lround(config.estimator.sample_rate_hz / config.link.bias_rate_hz)));
+  r.bias_decimation = bias_decimation(config);
   return r;
 }
 

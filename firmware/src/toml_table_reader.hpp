@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -47,7 +48,9 @@ class TableReader {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     if (auto v = number_of(node)) {
-      out = *v;
+      // TOML has inf and nan; no field of either file means either.
+      if (std::isfinite(*v)) out = *v;
+      else issue(*node, key, "must be a finite number (inf and nan are not accepted)");
     } else {
       issue(*node, key, "must be a number");
     }
@@ -91,7 +94,8 @@ class TableReader {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     const toml::array* a = node->as_array();
-    if (a == nullptr || a->size() != 3 || !read_numbers(*a, out.data(), 3)) issue(*node, key, "must be an array of three numbers");
+    if (a == nullptr || a->size() != 3 || !read_numbers(*a, out.data(), 3))
+      issue(*node, key, "must be an array of three finite numbers");
   }
 
   void matrix3(std::string_view key, Eigen::Matrix3d& out) {
@@ -106,7 +110,7 @@ class TableReader {
       ok = row != nullptr && row->size() == 3 && read_numbers(*row, v.data(), 3);
       if (ok) out.row(static_cast<Eigen::Index>(r)) = v.transpose();
     }
-    if (!ok) issue(*node, key, "must be three rows of three numbers, e.g. [[1,0,0],[0,1,0],[0,0,1]]");
+    if (!ok) issue(*node, key, "must be three rows of three finite numbers, e.g. [[1,0,0],[0,1,0],[0,0,1]]");
   }
 
   void strings(std::string_view key, std::vector<std::string>& out) {
@@ -148,7 +152,7 @@ class TableReader {
   static bool read_numbers(const toml::array& a, double* out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
       const auto v = number_of(a.get(i));
-      if (!v) return false;
+      if (!v || !std::isfinite(*v)) return false;
       out[i] = *v;
     }
     return true;

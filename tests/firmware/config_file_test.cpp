@@ -120,6 +120,40 @@ TEST(FirmwareConfigFile, LandingSigmaIsReadInDegreesAndZeroTurnsItOff) {
   EXPECT_EQ(off.config->estimator.geometry.landing_sigma_rad, 0.0);
 }
 
+// TOML can spell inf and nan; no field of the file means either, and a number that is finite but
+// beyond any sensor would make the filter's products overflow (1e300 squared) or the stream's
+// decimations leave the integers (a bias message every 1e302 samples).
+TEST(FirmwareConfigFile, NonFiniteAndImpossibleNumbersAreRefusedWithTheirLine) {
+  const ConfigLoad non_finite = load_config_text("[schedule]\ndwell_s = inf\n[geometry]\naxis1 = [1.0, nan, 0.0]\n", "u.toml");
+  ASSERT_FALSE(non_finite.config.has_value());
+  const ConfigIssue* dwell = find_issue(non_finite, "schedule.dwell_s");
+  ASSERT_NE(dwell, nullptr);
+  EXPECT_EQ(dwell->line, 2);
+  EXPECT_NE(dwell->message.find("finite"), std::string::npos) << dwell->message;
+  EXPECT_NE(find_issue(non_finite, "geometry.axis1"), nullptr);
+
+  const ConfigLoad huge = load_config_text(
+      "[gyro]\nnoise_density1 = 1e300\nbias_random_walk2 = 1e300\n[accel]\ninitial_sigma = 1e300\nnoise_density2 = 1e-300\n"
+      "[link]\nbias_rate_hz = 1e-300\nstatus_rate_hz = 1e-300\n",
+      "u.toml");
+  ASSERT_FALSE(huge.config.has_value());
+  for (const char* field : {"gyro.noise_density1", "gyro.bias_random_walk2", "accel.initial_sigma", "accel.noise_density2",
+                            "link.bias_rate_hz", "link.status_rate_hz"}) {
+    const ConfigIssue* issue = find_issue(huge, field);
+    ASSERT_NE(issue, nullptr) << field;
+    EXPECT_GT(issue->line, 0) << field;
+  }
+  EXPECT_NE(find_issue(huge, "gyro.noise_density1")->message.find("rad/s"), std::string::npos);
+  EXPECT_NE(find_issue(huge, "accel.initial_sigma")->message.find("m/s²"), std::string::npos);
+
+  // The bounds themselves are accepted.
+  const ConfigLoad at_bounds = load_config_text(
+      "[gyro]\nnoise_density1 = 34.9\ninitial_sigma = 34.9\n[accel]\nnoise_density2 = 1e-10\n[link]\nbias_rate_hz = 0.01\n"
+      "status_rate_hz = 0.01\n",
+      "u.toml");
+  for (const auto& issue : at_bounds.issues) ADD_FAILURE() << format_issue(issue);
+}
+
 TEST(FirmwareConfigFile, MissingFileIsAClearError) {
   const ConfigLoad load = load_config_file("/nonexistent/driftless.toml");
   EXPECT_FALSE(load.config.has_value());

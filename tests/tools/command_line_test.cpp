@@ -3,6 +3,7 @@
 // status every program documents, whatever CLI11's own code for the error.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,38 @@ TEST(ToolsCommandLine, ABadCommandLineIsRefusedWithStatusTwo) {
   EXPECT_EQ(run_tool(std::string(DRIFTLESS_BENCH_EXE) + " --seeds 0", dir), 2) << read_text(dir / "stderr.txt");
   EXPECT_EQ(run_tool(std::string(DRIFTLESS_REPLAY_EXE), dir), 2) << read_text(dir / "stderr.txt");
   EXPECT_EQ(run_tool(std::string(DRIFTLESS_RECV_EXE), dir), 2) << read_text(dir / "stderr.txt");
+}
+
+// NaN passes every "greater than" check by failing the comparison; infinity is "positive"; a range
+// error once printed the largest double in 309 digits. Each is refused with status 2, readably.
+TEST(ToolsCommandLine, NonFiniteAndOutOfRangeNumbersAreRefusedReadably) {
+  const fs::path dir = scratch_dir();
+  // Inputs that exist, so that the number is the only thing wrong.
+  std::ofstream(dir / "x.tlog") << "";
+  std::ofstream(dir / "x.csv") << "t_s,a\n0,1\n";
+  fs::create_directories(dir / "run");
+  const std::string tlog = quoted(dir / "x.tlog");
+  const std::string csv = quoted(dir / "x.csv");
+  const std::string run = quoted(dir / "run");
+  const std::vector<std::string> command_lines{
+      std::string(DRIFTLESS_FIRMWARE_EXE) + " --uncalibrated --duration inf",
+      std::string(DRIFTLESS_FIRMWARE_EXE) + " --uncalibrated --duration nan",
+      std::string(DRIFTLESS_FIRMWARE_EXE) + " --uncalibrated --duration -5",
+      std::string(DRIFTLESS_FIRMWARE_EXE) + " --uncalibrated --duration 0",
+      std::string(DRIFTLESS_RECV_EXE) + " " + tlog + " --idle-timeout nan",
+      std::string(DRIFTLESS_RECV_EXE) + " " + tlog + " --duration -1",
+      std::string(DRIFTLESS_REPORT_EXE) + " " + run + " --coast-s inf",
+      std::string(DRIFTLESS_ALLAN_EXE) + " " + csv + " --columns a --rate nan",
+      std::string(DRIFTLESS_CALIBRATE_EXE) + " " + tlog + " --latitude-deg nan",
+      std::string(DRIFTLESS_BENCH_EXE) + " --duration-scale 1e300",
+      std::string(DRIFTLESS_BENCH_EXE) + " --converged-after nan",
+  };
+  for (const std::string& command : command_lines) {
+    EXPECT_EQ(run_tool(command, dir), 2) << command << ": " << read_text(dir / "stderr.txt");
+    const std::string err = read_text(dir / "stderr.txt");
+    EXPECT_NE(err.find("is not a"), std::string::npos) << command << ": " << err;
+    EXPECT_LT(err.size(), 400u) << command << ": " << err;
+  }
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 // and a synthetic stream built the same way), and bad CSV rows reported by line and column.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/recording/tlog.hpp"
@@ -132,6 +135,34 @@ TEST(ToolsReplay, BiasEveryOverridesTheConfiguredRate) {
   EXPECT_EQ(bias[0].t_s, static_cast<double>(s.raw[6].time_usec) / 1e6);
 }
 
+// A frame can pass its CRC and still carry a sample no sensor made: skipped, counted and said.
+TEST(ToolsReplay, ADamagedRecordedSampleIsSkippedAndReported) {
+  const fs::path dir = scratch_dir();
+  SyntheticStream s = make_stream(1000, 13);
+  mav::Encoder encoder(1, 200);
+  for (auto& frame : s.frames) {
+    if (frame.message_id != mav::msg::DriftlessRawSample::info.id || frame.index_in_kind != 500) continue;
+    mav::msg::DriftlessRawSample damaged = s.raw[500];
+    damaged.gyro1[1] = std::numeric_limits<float>::infinity();
+    std::array<std::uint8_t, mav::max_frame_length_v2> buffer{};
+    const std::size_t n = encoder.encode(damaged, buffer);
+    frame.bytes.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  {
+    std::ofstream out(dir / "s.tlog", std::ios::binary);
+    mav::TlogWriter writer(out);
+    for (const auto& frame : s.frames) writer.write(1, frame.bytes);
+  }
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "s.tlog") + " --out " + quoted(dir / "r"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::string err = read_text(dir / "stderr.txt");
+  EXPECT_NE(err.find("skipped 1 damaged samples"), std::string::npos) << err;
+  EXPECT_NE(err.find("sample 500: g1_y"), std::string::npos) << err;
+  const auto corrected = run::read_corrected_file(dir / "r" / "corrected.csv");
+  ASSERT_EQ(corrected.size(), 999u);
+  for (const auto& row : corrected) ASSERT_TRUE(std::isfinite(row.gyro_radps[1])) << row.t_s;
+}
+
 fs::path raw_csv_with_bad_cell(const fs::path& dir, std::size_t rows, std::size_t bad_row) {
   const SyntheticStream s = make_stream(rows, 13);
   const fs::path path = dir / "raw.csv";
@@ -172,6 +203,38 @@ TEST(ToolsReplay, SkipBadRowsSkipsAndCountsThem) {
   EXPECT_NE(read_text(dir / "stderr.txt").find("skipped 1 bad rows"), std::string::npos);
   EXPECT_NE(read_text(dir / "stderr.txt").find("raw.csv:43"), std::string::npos);
   EXPECT_EQ(run::read_corrected_file(dir / "r" / "corrected.csv").size(), 299u);
+}
+
+// Rows out of order stop the replay at the first, by line; a replay that never saw the servos
+// move says that its output is not bias-corrected.
+TEST(ToolsReplay, RowsOutOfOrderAreRefusedAndAStillScheduleIsSaid) {
+  const fs::path dir = scratch_dir();
+  const SyntheticStream s = make_stream(3000, 14);  // 15 s: past the first dwell
+  std::vector<run::RawRow> rows;
+  for (const auto& m : s.raw) rows.push_back(run::raw_row(m));
+  const auto write = [&](const fs::path& path, const std::vector<run::RawRow>& table) {
+    run::RawWriter writer(path);
+    for (const auto& row : table) writer.write(row);
+    writer.close();
+  };
+  std::vector<run::RawRow> swapped = rows;
+  std::swap(swapped[100], swapped[101]);
+  write(dir / "swapped.csv", swapped);
+  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "swapped.csv") + " --out " + quoted(dir / "r1"), dir), 1);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("swapped.csv:103: column 't_s' (field 1): time does not advance"), std::string::npos)
+      << read_text(dir / "stderr.txt");
+
+  std::vector<run::RawRow> still = rows;
+  for (auto& row : still) row.command_rad = rows.front().command_rad;
+  write(dir / "still.csv", still);
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "still.csv") + " --out " + quoted(dir / "r2"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  EXPECT_NE(read_text(dir / "stderr.txt").find("cmd1 and cmd2 never change in 3000 samples"), std::string::npos)
+      << read_text(dir / "stderr.txt");
+  // The schedule of the synthetic stream does move: no such warning there.
+  write(dir / "moving.csv", rows);
+  ASSERT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(dir / "moving.csv") + " --out " + quoted(dir / "r3"), dir), 0);
+  EXPECT_EQ(read_text(dir / "stderr.txt").find("never change"), std::string::npos) << read_text(dir / "stderr.txt");
 }
 
 TEST(ToolsReplay, SettleTimeShorterThanTheTransitIsRefused) {

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "driftless/runfiles/mavlink_rows.hpp"
+#include "driftless/runfiles/raw_row_check.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 #include "driftless/runfiles/run_readers.hpp"
 #include "driftless/recording/run_writers.hpp"
@@ -116,6 +119,83 @@ TEST(ToolsRunfiles, TlogIsRecognisedByContent) {
   std::vector<std::uint8_t> raw;
   for (const auto& f : s.frames) raw.insert(raw.end(), f.bytes.begin(), f.bytes.end());
   EXPECT_FALSE(run::looks_like_tlog(raw));
+}
+
+run::RawRow good_raw_row(double t_s) {
+  run::RawRow row;
+  row.t_s = t_s;
+  row.command_rad = {1.57, -1.57};
+  row.gyro_radps = {run::Vec3{0.01, 0.02, 0.03}, run::Vec3{0.04, 0.05, 0.06}};
+  row.accel_mps2 = {run::Vec3{0.1, 0.2, 9.8}, run::Vec3{0.3, 0.4, 9.7}};
+  row.temp_c = {25.0, 26.0};
+  return row;
+}
+
+TEST(ToolsRunfiles, ARawRowMustBeFiniteInOrderAndEachSensorWholeOrMissing) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto column_of = [](const run::RawRow& row, std::optional<double> previous) -> std::string {
+    const auto problem = run::check_raw_row(row, previous);
+    return problem ? run::raw_columns()[problem->column] : "";
+  };
+  EXPECT_EQ(column_of(good_raw_row(1.0), std::nullopt), "");
+  EXPECT_EQ(column_of(good_raw_row(1.005), 1.0), "");
+  EXPECT_EQ(column_of(good_raw_row(1.0), 1.0), "t_s");      // repeated
+  EXPECT_EQ(column_of(good_raw_row(0.9), 1.0), "t_s");      // backwards (shuffled rows)
+  EXPECT_EQ(column_of(good_raw_row(1e300), 1.0), "t_s");    // a jump no run lives through
+  EXPECT_EQ(column_of(good_raw_row(3000.0), 1.0), "");      // a long gap, still one run
+  EXPECT_EQ(column_of(good_raw_row(inf), std::nullopt), "t_s");
+  EXPECT_EQ(column_of(good_raw_row(nan), std::nullopt), "t_s");
+
+  run::RawRow row = good_raw_row(1.0);
+  row.command_rad[1] = nan;
+  EXPECT_EQ(column_of(row, std::nullopt), "cmd2");
+  row = good_raw_row(1.0);
+  row.gyro_radps[0][1] = nan;  // one axis: not the firmware's mark for a missing sensor
+  EXPECT_EQ(column_of(row, std::nullopt), "g1_y");
+  row = good_raw_row(1.0);
+  row.accel_mps2[1][2] = -inf;
+  EXPECT_EQ(column_of(row, std::nullopt), "a2_z");
+  row = good_raw_row(1.0);
+  row.temp_c[1] = nan;
+  EXPECT_EQ(column_of(row, std::nullopt), "temp2");
+
+  // Sensor 2 wholly missing (the unit ran on sensor 1 alone) is a good row; both missing is not.
+  row = good_raw_row(1.0);
+  row.gyro_radps[1] = {nan, nan, nan};
+  row.accel_mps2[1] = {nan, nan, nan};
+  row.temp_c[1] = nan;
+  EXPECT_EQ(column_of(row, std::nullopt), "");
+  row.gyro_radps[0] = {nan, nan, nan};
+  row.accel_mps2[0] = {nan, nan, nan};
+  row.temp_c[0] = nan;
+  EXPECT_EQ(column_of(row, std::nullopt), "g1_x");
+}
+
+TEST(ToolsRunfiles, RawReaderRefusesARowOutOfOrderOrCountsItWhenSkipping) {
+  const fs::path dir = scratch_dir();
+  {
+    run::RawWriter writer(dir / "raw.csv");
+    for (double t : {1.0, 1.005, 1e300, 1.010, 1.010, 1.015}) writer.write(good_raw_row(t));
+    writer.close();
+  }
+  run::RawReader strict(dir / "raw.csv");
+  run::RawRow row;
+  ASSERT_TRUE(strict.next(row));
+  ASSERT_TRUE(strict.next(row));
+  try {
+    strict.next(row);
+    ADD_FAILURE() << "a time stamp of 1e300 was accepted";
+  } catch (const csv::CsvError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_NE(std::string(e.what()).find("t_s"), std::string::npos) << e.what();
+  }
+
+  run::RawReader skipping(dir / "raw.csv", run::ReadOptions{.skip_bad_rows = true});
+  std::vector<double> times;
+  while (skipping.next(row)) times.push_back(row.t_s);
+  EXPECT_EQ(times, (std::vector<double>{1.0, 1.005, 1.010, 1.015}));
+  EXPECT_EQ(skipping.skipped().count, 2u);  // the jump, and the repeated 1.010
 }
 
 }  // namespace

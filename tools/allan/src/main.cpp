@@ -14,6 +14,7 @@
 #include "driftless/allan/allan_report.hpp"
 #include "driftless/allan/sample_interval.hpp"
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/csv/csv_reader.hpp"
 
 namespace {
@@ -208,7 +209,7 @@ void describe_command_line(CLI::App& app, Settings& settings) {
       ->delimiter(',');
   app.add_option("--out", settings.out_dir, "output folder (created if missing)")->capture_default_str();
   app.add_option("--rate", settings.rate_hz, "sample rate in Hz (default: median spacing of the time column)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive_number());
   app.add_option("--time-column", settings.time_column, "time-stamp column in seconds")->capture_default_str();
   app.add_option("--points-per-decade", settings.points_per_decade, "tau grid density")
       ->check(CLI::Range(1, 100))
@@ -220,11 +221,11 @@ void describe_command_line(CLI::App& app, Settings& settings) {
                  "(°/s to rad/s), 'g' or 'mg' (to m/s²)")
       ->delimiter(',');
   app.add_option("--confidence", settings.confidence, "two-sided confidence level of adev_lo..adev_hi")
-      ->check(CLI::Range(0.01, 0.999))
+      ->check(cli::number_between(0.01, 0.999))
       ->capture_default_str();
   app.add_option("--spacing-tolerance", settings.spacing_tolerance,
                  "relative deviation from the median time step counted as irregular")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(cli::number_between(0.0, 10.0))
       ->capture_default_str();
   app.add_flag("--no-plot", settings.no_plot, "write the CSV files only (no gnuplot needed)");
   app.footer(

@@ -20,6 +20,7 @@
 #include "bench_summary.hpp"
 #include "calibration_runs.hpp"
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "world_variants.hpp"
 
@@ -83,9 +84,9 @@ void describe_command_line(CLI::App& app, Settings& s) {
                  "comma-separated: none (uncalibrated firmware), fit (calibrated from a calibration-rig run of the same unit)");
   app.add_option("--seeds", s.seeds, "seeds per case")->check(CLI::Range(1, 1000));
   app.add_option("--first-seed", s.first_seed, "the first seed; the others follow it");
-  app.add_option("--duration-scale", s.scale, "fraction of each scenario's default duration")->check(CLI::Range(0.01, 10.0));
+  app.add_option("--duration-scale", s.scale, "fraction of each scenario's default duration")->check(cli::number_between(0.01, 10.0));
   app.add_option("--converged-after", s.converged_after_s, "seconds after start from which residuals and NEES count")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative_number());
   app.add_option("--jobs", s.jobs, "runs in parallel")->check(CLI::Range(1, 64));
   app.add_flag("--no-single", s.no_single, "skip the single-IMU baseline runs");
   app.add_flag("--no-plot", s.no_plot, "do not draw the Allan-deviation plots");

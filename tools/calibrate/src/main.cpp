@@ -15,6 +15,7 @@
 #include "driftless/calibrate/procedure_data.hpp"
 #include "driftless/calibrate/recording.hpp"
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/firmware/calibration_file.hpp"
@@ -55,10 +56,10 @@ void describe_command_line(CLI::App& app, Settings& s) {
                  "geodetic latitude of the table, degrees: sets the Earth rate the gyros see at rest and the "
                  "normal gravity the accelerometers see; both are references of the fit")
       ->required()
-      ->check(CLI::Range(-90.0, 90.0));
+      ->check(cli::number_between(-90.0, 90.0));
   app.add_option("--table-rate-dps", s.procedure.table_rate_dps, "the table's constant swing rate, °/s")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 200.0));
+      ->check(cli::number_between(1.0, 200.0));
   app.footer(
       "Example:\n"
       "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog --quiet\n"

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 #include "port_receiver.hpp"
@@ -52,9 +53,9 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("--out", s.out_dir, "folder for corrected.csv, bias.csv and raw.csv");
   app.add_option("--tlog", s.tlog, "also write every frame to this tlog");
   app.add_option("--duration", s.duration_s, "stop after this many seconds of wall time (port; 0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative_number());
   app.add_option("--idle-timeout", s.idle_timeout_s, "stop when the port is silent this many seconds (0: never)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli::non_negative_number())
       ->capture_default_str();
   app.footer(
       "Examples:\n"

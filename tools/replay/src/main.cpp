@@ -9,6 +9,7 @@
 #include <string>
 
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/estimator/estimator_config.hpp"
@@ -35,10 +36,6 @@ struct Settings {
   bool skip_bad_rows = false;
 };
 
-int bias_decimation(const fw::UnitConfig& config) {
-  return std::max(1, static_cast<int>(std::lround(config.estimator.sample_rate_hz / config.link.bias_rate_hz)));
-}
-
 void print_vector(const char* label, const Eigen::Vector3d& v, double scale, const char* unit) {
   std::printf("  %-22s %+12.3f %+12.3f %+12.3f  %s\n", label, v.x() * scale, v.y() * scale, v.z() * scale, unit);
 }
@@ -53,7 +50,7 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("--settle-s", s.settle_s,
                  "override schedule.settle_s: a sensor counts as settled once its command is unchanged this long");
   app.add_option("--bias-every", s.bias_every, "write a bias row every N samples (default: the firmware's rate)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive_number());
   app.add_option("--out", s.out_dir, "folder for corrected.csv and bias.csv (and raw.csv from a tlog)")
       ->capture_default_str();
   app.add_flag("--skip-bad-rows", s.skip_bad_rows, "CSV input: skip and count bad rows instead of stopping at the first");
@@ -110,7 +107,8 @@ replay::InputReport replay_samples(const Settings& s, replay::InputKind kind, re
   return report;
 }
 
-void report_input(const Settings& s, const replay::InputReport& report, const fw::UnitConfig& config, std::uint64_t samples) {
+void report_input(const Settings& s, replay::InputKind kind, const replay::InputReport& report, const fw::UnitConfig& config,
+                  std::uint64_t samples, bool commands_moved) {
   for (const auto& w : report.warnings) cli::report(kProgram, "warning: " + w);
   if (report.unit_calibration_id && *report.unit_calibration_id != config.estimator.calibration_id) {
     // A deliberate comparison is a legitimate use, so this warns rather than stops.
@@ -121,7 +119,12 @@ void report_input(const Settings& s, const replay::InputReport& report, const fw
                  config.estimator.calibration_id == 0 ? "none" : fw::format_calibration_id(config.estimator.calibration_id).c_str());
   }
   if (report.skipped.count > 0) {
-    std::fprintf(stderr, "driftless-replay: skipped %zu bad rows (--skip-bad-rows):\n", report.skipped.count);
+    // A CSV row is skipped only on request; a recorded sample that fails its check always is.
+    if (kind == replay::InputKind::csv) {
+      std::fprintf(stderr, "driftless-replay: skipped %zu bad rows (--skip-bad-rows):\n", report.skipped.count);
+    } else {
+      std::fprintf(stderr, "driftless-replay: warning: skipped %zu damaged samples:\n", report.skipped.count);
+    }
     for (const auto& m : report.skipped.first_messages) std::fprintf(stderr, "  %s\n", m.c_str());
     if (report.skipped.count > report.skipped.first_messages.size()) std::fprintf(stderr, "  ...\n");
   }
@@ -133,6 +136,13 @@ void report_input(const Settings& s, const replay::InputReport& report, const fw
   }
   if (samples == 0)
     throw cli::Stop{cli::kBadInput, s.input + ": no raw samples (DRIFTLESS_RAW_SAMPLE messages or CSV rows)"};
+  if (!commands_moved) {
+    std::fprintf(stderr,
+                 "driftless-replay: warning: cmd1 and cmd2 never change in %llu samples: without the rotation only the "
+                 "difference of the two sensors' biases is observable, so the output is not bias-corrected (see the "
+                 "sigmas in bias.csv)\n",
+                 static_cast<unsigned long long>(samples));
+  }
 }
 
 void print_result(const Settings& s, replay::InputKind kind, const replay::ReplayRun& replay_run, const fw::UnitConfig& config,
@@ -159,7 +169,7 @@ void print_result(const Settings& s, replay::InputKind kind, const replay::Repla
 
 int replay_recording(const Settings& s) {
   const fw::UnitConfig config = replay_config(s);
-  const int bias_every = s.bias_every.value_or(bias_decimation(config));
+  const int bias_every = s.bias_every.value_or(fw::bias_decimation(config));
   create_output_folder(s);
   const replay::InputKind kind = replay::detect_input_kind(s.input);
   std::optional<replay::ReplayRun> replay_run;
@@ -169,7 +179,7 @@ int replay_recording(const Settings& s) {
     throw cli::Stop{cli::kBadOutput, e.what()};
   }
   const replay::InputReport report = replay_samples(s, kind, *replay_run);
-  report_input(s, report, config, replay_run->samples());
+  report_input(s, kind, report, config, replay_run->samples(), replay_run->commands_moved());
   print_result(s, kind, *replay_run, config, bias_every);
   return cli::kSuccess;
 }

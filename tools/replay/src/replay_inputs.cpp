@@ -1,10 +1,13 @@
 #include "replay_inputs.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <fstream>
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/runfiles/mavlink_rows.hpp"
+#include "driftless/runfiles/raw_row_check.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 
 namespace driftless::replay {
@@ -27,11 +30,21 @@ InputKind detect_input_kind(const std::filesystem::path& path) {
 InputReport read_recording_samples(const std::filesystem::path& path, const SampleCallback& on_sample) {
   InputReport report;
   std::optional<std::uint32_t> last_seq;
+  std::optional<double> last_t_s;
   const run::RecordingRead read = run::read_recording(path, [&](const mav::Frame& frame, std::uint64_t) {
     if (const auto status = mav::decode<mav::msg::DriftlessStatus>(frame)) report.unit_calibration_id = status->calibration_id;
     const auto m = mav::decode<mav::msg::DriftlessRawSample>(frame);
     if (!m) return;
     const run::RawRow row = run::raw_row(*m);
+    // A frame can pass its CRC and still carry a damaged sample (1 in 65 536 damaged frames do).
+    if (const auto problem = run::check_raw_row(row, last_t_s)) {
+      ++report.skipped.count;
+      if (report.skipped.first_messages.size() < run::SkippedRows::kKeep)
+        report.skipped.first_messages.push_back(fmt::format("{}: sample {}: {}: {}", path.string(), m->sample_seq,
+                                                            run::raw_columns()[problem->column], problem->message));
+      return;
+    }
+    last_t_s = row.t_s;
     if (last_seq && m->sample_seq != *last_seq + 1) {
       if (m->sample_seq > *last_seq) report.missing_samples += m->sample_seq - *last_seq - 1;
       if (!report.first_gap_t_s) report.first_gap_t_s = row.t_s;

@@ -24,7 +24,7 @@ struct InputReport {
   std::uint64_t samples = 0;
   std::uint64_t missing_samples = 0;        // recording: gaps in sample_seq
   std::optional<double> first_gap_t_s;      // where the replay stops being identical to the unit
-  run::SkippedRows skipped;                 // csv with --skip-bad-rows
+  run::SkippedRows skipped;                 // csv with --skip-bad-rows; recording: samples check_raw_row refused
   std::vector<std::string> warnings;
   std::optional<std::uint32_t> unit_calibration_id;  // recording: DRIFTLESS_STATUS.calibration_id (last seen)
 };

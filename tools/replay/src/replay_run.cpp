@@ -23,6 +23,8 @@ void ReplayRun::step(const run::RawRow& row, std::uint64_t sample_index) {
   if (raw_) raw_->write(row);
   ++samples_;
   if (!first_t_s_) first_t_s_ = row.t_s;
+  if (!first_commands_) first_commands_ = row.command_rad;
+  commands_moved_ = commands_moved_ || row.command_rad != *first_commands_;
   last_t_s_ = row.t_s;
 }
 

@@ -2,6 +2,7 @@
 // One offline estimator run: each raw sample goes through est::Estimator<double> exactly as the
 // firmware feeds it, and the results are written as corrected.csv and bias.csv (and raw.csv when
 // the input was a tlog, so the output folder is a complete run folder for driftless-report).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -27,6 +28,8 @@ class ReplayRun {
   [[nodiscard]] const est::Estimator<double>& estimator() const { return estimator_; }
   [[nodiscard]] std::optional<double> first_t_s() const { return first_t_s_; }
   [[nodiscard]] double last_t_s() const { return last_t_s_; }
+  // Whether either servo command ever changed: without it the biases are not observable.
+  [[nodiscard]] bool commands_moved() const { return commands_moved_; }
 
  private:
   est::Estimator<double> estimator_;
@@ -37,6 +40,8 @@ class ReplayRun {
   std::uint64_t samples_ = 0;
   std::optional<double> first_t_s_;
   double last_t_s_ = 0.0;
+  std::optional<std::array<double, 2>> first_commands_;
+  bool commands_moved_ = false;
 };
 
 }  // namespace driftless::replay

@@ -13,6 +13,7 @@
 
 #include "coast.hpp"
 #include "driftless/cli/cli.hpp"
+#include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/firmware/calibration_file.hpp"
@@ -51,11 +52,11 @@ void describe_command_line(CLI::App& app, Settings& s) {
                  "(default: the one --config names, else the nominal geometry)");
   app.add_option("--coast-start", s.coast_start_s, "start of the coasting window, s (default: the middle of the run)");
   app.add_option("--coast-s", s.coast_s, "length of the coasting window, s (default: to the end of the run)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive_number());
   app.add_option("--lowpass-s", s.lowpass_s, "moving-average window of the low-pass figure, s (default: run/30, 1..100 s)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive_number());
   app.add_option("--turn-on-s", s.turn_on_s, "raw gyros: the turn-on bias is their mean over this first stretch, s")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::positive_number())
       ->capture_default_str();
   app.footer(
       "Example:\n"
@@ -97,7 +98,7 @@ Windows choose_windows(const Settings& s, const report::RunData& run) {
   Windows w;
   w.coast_start_s = s.coast_start_s.value_or(run.t_begin() + 0.5 * duration);
   w.coast_s = s.coast_s.value_or(std::max(0.0, run.t_end() - w.coast_start_s));
-  if (w.coast_start_s < run.t_begin() || w.coast_start_s >= run.t_end()) {
+  if (!(w.coast_start_s >= run.t_begin() && w.coast_start_s < run.t_end())) {  // NaN is outside too
     throw cli::Stop{cli::kBadCommandLine, fmt::format("--coast-start {:g} s is outside the run (t = {:g} .. {:g} s)", w.coast_start_s,
                                                       run.t_begin(), run.t_end())};
   }

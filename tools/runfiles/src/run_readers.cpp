@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "driftless/runfiles/raw_row_check.hpp"
+
 namespace driftless::run {
 namespace {
 
@@ -34,10 +36,20 @@ bool NumericRowReader::next(std::vector<double>& values) {
     } catch (const csv::CsvError& e) {
       // An unreadable file (I/O error) is never a skippable row.
       if (!options_.skip_bad_rows || e.line() == 0) throw;
-      ++skipped_.count;
-      if (skipped_.first_messages.size() < SkippedRows::kKeep) skipped_.first_messages.push_back(describe(e));
+      count_skipped(e);
     }
   }
+}
+
+void NumericRowReader::refuse_row(std::size_t k, const std::string& reason) {
+  const csv::CsvError error(csv_.file_name(), csv_.line_number(), index_[k] + 1, names_[k], reason);
+  if (!options_.skip_bad_rows) throw error;
+  count_skipped(error);
+}
+
+void NumericRowReader::count_skipped(const csv::CsvError& e) {
+  ++skipped_.count;
+  if (skipped_.first_messages.size() < SkippedRows::kKeep) skipped_.first_messages.push_back(describe(e));
 }
 
 long long NumericRowReader::whole_number(std::size_t k, long long max) const {
@@ -54,16 +66,23 @@ RawReader::RawReader(const std::filesystem::path& path, ReadOptions options)
     : reader_(path, raw_columns(), ReadOptions{options.skip_bad_rows, true}) {}
 
 bool RawReader::next(RawRow& row) {
-  if (!reader_.next(values_)) return false;
-  row.t_s = values_[0];
-  row.command_rad = {values_[1], values_[2]};
-  std::size_t k = 3;
-  row.gyro_radps[0] = take3(values_, k);
-  row.accel_mps2[0] = take3(values_, k);
-  row.gyro_radps[1] = take3(values_, k);
-  row.accel_mps2[1] = take3(values_, k);
-  row.temp_c = {values_[k], values_[k + 1]};
-  return true;
+  while (reader_.next(values_)) {
+    row.t_s = values_[0];
+    row.command_rad = {values_[1], values_[2]};
+    std::size_t k = 3;
+    row.gyro_radps[0] = take3(values_, k);
+    row.accel_mps2[0] = take3(values_, k);
+    row.gyro_radps[1] = take3(values_, k);
+    row.accel_mps2[1] = take3(values_, k);
+    row.temp_c = {values_[k], values_[k + 1]};
+    if (const auto problem = check_raw_row(row, last_t_s_)) {
+      reader_.refuse_row(problem->column, problem->message);
+      continue;
+    }
+    last_t_s_ = row.t_s;
+    return true;
+  }
+  return false;
 }
 
 std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path) {

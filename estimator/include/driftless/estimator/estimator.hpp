@@ -37,6 +37,10 @@ inline constexpr std::uint16_t timing_anomaly = 1u << 6;   // sample interval no
 inline constexpr std::uint16_t filter_recovered = 1u << 7;  // covariance widened after a run of rejections
 }  // namespace output_flags
 
+// The longest interval between two samples over which the filter lets the biases wander; a longer
+// one (or a non-finite time) is a damaged time stamp and is flagged as a timing anomaly only.
+inline constexpr double kMaxPredictGapS = 3600.0;
+
 template <typename Scalar>
 struct EstimatorOutputT {
   double t_s = 0.0;

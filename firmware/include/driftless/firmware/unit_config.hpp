@@ -2,7 +2,9 @@
 // The whole configuration of a unit, as the configuration file gives it: the estimator's model
 // plus how the chips are set up and what the link carries. SI units, except where a field's name
 // says otherwise (`_dps`, `_g`, `_us`): those mirror what the chips and servos are specified in.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -74,5 +76,11 @@ struct UnitConfig {
   LinkSettings link;
   HardwareSettings hardware;
 };
+
+// A bias message after every this many samples: link.bias_rate_hz as the unit counts it (the
+// firmware's stream and driftless-replay's bias.csv both use it, so their rows fall alike).
+inline int bias_decimation(const UnitConfig& config) {
+  return std::max(1, static_cast<int>(std::lround(config.estimator.sample_rate_hz / config.link.bias_rate_hz)));
+}
 
 }  // namespace driftless::fw

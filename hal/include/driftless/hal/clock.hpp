@@ -9,7 +9,21 @@ using TimeNs = std::int64_t;
 
 constexpr TimeNs kNsPerSecond = 1'000'000'000;
 constexpr double to_seconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
-constexpr TimeNs from_seconds(double s) { return static_cast<TimeNs>(s * 1e9 + (s >= 0 ? 0.5 : -0.5)); }
+// Beyond ±292 years (and for infinity) the conversion to int64 would be undefined; it saturates
+// instead. NaN gives 0: the inputs are checked where a person types them, this only keeps the
+// arithmetic defined.
+constexpr TimeNs from_seconds(double s) {
+  constexpr double kLimitS = 9.2e9;  // just inside INT64_MAX ns
+  if (!(s == s)) return 0;
+  if (s >= kLimitS) return INT64_MAX;
+  if (s <= -kLimitS) return INT64_MIN;
+  return static_cast<TimeNs>(s * 1e9 + (s >= 0 ? 0.5 : -0.5));
+}
+// start + seconds, or INT64_MAX when that is past the end of the clock.
+constexpr TimeNs deadline_after(TimeNs start, double seconds) {
+  const TimeNs span = from_seconds(seconds);
+  return span > 0 && start > INT64_MAX - span ? INT64_MAX : start + span;
+}
 
 class MonotonicClock {
  public:

@@ -41,14 +41,21 @@ class NumericRowReader {
   // Reads the cell of `columns[k]` in the current row as a whole number in [0, max].
   [[nodiscard]] long long whole_number(std::size_t k, long long max) const;
 
+  // The current row is wrong in `columns[k]` for a reason only the caller sees (e.g. time going
+  // backwards): throws the CsvError naming the cell, or with skip_bad_rows counts it as skipped.
+  void refuse_row(std::size_t k, const std::string& reason);
+
  private:
   csv::CsvReader csv_;
   std::vector<std::string> names_;
   std::vector<std::size_t> index_;
+  void count_skipped(const csv::CsvError& e);
+
   ReadOptions options_;
   SkippedRows skipped_;
 };
 
+// raw.csv, each row checked by check_raw_row() against the previous good row.
 class RawReader {
  public:
   explicit RawReader(const std::filesystem::path& path, ReadOptions options = {});
@@ -59,6 +66,7 @@ class RawReader {
  private:
   NumericRowReader reader_;
   std::vector<double> values_;
+  std::optional<double> last_t_s_;
 };
 
 // Whole files, for the report. Throw csv::CsvError.
