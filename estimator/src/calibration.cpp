@@ -8,16 +8,10 @@
 namespace driftless::est {
 namespace {
 
-constexpr std::uint32_t kFnvOffset = 2166136261u;
-constexpr std::uint32_t kFnvPrime = 16777619u;
-
 void hash_double(std::uint32_t& h, double v) {
   if (v == 0.0) v = 0.0;  // −0 and +0 are the same parameter (a text file may not keep the sign)
   const auto bits = std::bit_cast<std::uint64_t>(v);
-  for (int byte = 0; byte < 8; ++byte) {
-    h ^= static_cast<std::uint32_t>((bits >> (8 * byte)) & 0xffu);
-    h *= kFnvPrime;
-  }
+  for (int byte = 0; byte < 8; ++byte) fnv1a_add(h, static_cast<std::uint8_t>((bits >> (8 * byte)) & 0xffu));
 }
 
 void hash_matrix(std::uint32_t& h, const Eigen::Matrix3d& m) {
@@ -54,15 +48,14 @@ void set_in_symmetric_gauge(const PhysicalSensorParameters& physical, int sensor
 }
 
 std::uint32_t calibration_id(const Calibration& calibration) {
-  std::uint32_t h = kFnvOffset;
+  std::uint32_t h = kFnv1aOffset;
   for (const SensorCalibration& s : calibration.sensors) {
     hash_matrix(h, s.accel_scale_misalignment);
     hash_matrix(h, s.gyro_scale_misalignment);
     hash_matrix(h, s.gyro_g_sensitivity);
   }
   for (const auto& ends : calibration.endpoints) {
-    h ^= ends ? 1u : 0u;
-    h *= kFnvPrime;
+    fnv1a_add(h, ends ? 1u : 0u);
     if (!ends) continue;
     for (std::size_t end = 0; end < 2; ++end) {
       hash_double(h, ends->angle_rad[end]);

@@ -47,6 +47,11 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// Every field after the header, as format_calibration_file() writes it, and the FNV-1a of that
+// text: a reader formats what it parsed again, so any edited value changes the check.
+std::string described_fields(const CalibrationFile& file);
+std::uint32_t content_check(const std::string& fields);
+
 // Every parameter must be present: a calibration with a silently defaulted matrix is worse than none.
 class Required {
  public:
@@ -77,6 +82,8 @@ void read_document(const toml::table& root, const std::string& file, Calibration
                                   kCalibrationFormatVersion)});
   std::string id_text;
   top.text("id", id_text);
+  std::string check_text;  // absent from files written before the check existed
+  top.text("content_check", check_text);
   top.text("created_utc", c.created_utc);
   top.text("tool", c.tool);
   top.number("latitude_deg", c.latitude_deg);
@@ -148,6 +155,10 @@ void read_document(const toml::table& root, const std::string& file, Calibration
                       fmt::format("is {} but the parameters give {}: the file was changed after driftless-calibrate wrote "
                                   "it (re-run the fit, or correct the id if the edit was deliberate)",
                                   id_text, format_calibration_id(c.calibration.id))});
+  if (root.contains("content_check") && check_text != format_calibration_id(content_check(described_fields(c))))
+    issues.push_back({file, top.line("content_check"), "content_check",
+                      "does not match the file's sigmas, residuals or provenance: the file was changed after "
+                      "driftless-calibrate wrote it (re-run the fit)"});
 }
 
 }  // namespace
@@ -224,10 +235,19 @@ std::string format_calibration_file(const CalibrationFile& file) {
   const std::uint32_t id = est::calibration_id(file.calibration);
   std::string out;
   out += "# driftless calibration: scale/misalignment, gyro g-sensitivity and servo end-point rotations.\n";
-  out += "# Written by driftless-calibrate (docs/calibration.md). The id covers every parameter: edit\n";
-  out += "# nothing by hand, re-run the fit instead. SI units; *_sigma are one-sigma uncertainties.\n";
-  out += fmt::format("format = {}\nversion = {}\nid = {}\n", quoted(std::string(kFormatName)), kCalibrationFormatVersion,
-                     quoted(format_calibration_id(id)));
+  out += "# Written by driftless-calibrate (docs/calibration.md). The id covers every parameter, the\n";
+  out += "# content_check everything below it (sigmas, residuals, provenance): edit nothing by hand,\n";
+  out += "# re-run the fit instead. SI units; *_sigma are one-sigma uncertainties.\n";
+  const std::string fields = described_fields(file);
+  out += fmt::format("format = {}\nversion = {}\nid = {}\ncontent_check = {}\n", quoted(std::string(kFormatName)),
+                     kCalibrationFormatVersion, quoted(format_calibration_id(id)), quoted(format_calibration_id(content_check(fields))));
+  return out + fields;
+}
+
+namespace {
+
+std::string described_fields(const CalibrationFile& file) {
+  std::string out;
   out += fmt::format("created_utc = {}\ntool = {}\n", quoted(file.created_utc), quoted(file.tool));
   std::string list;
   for (const std::string& r : file.recordings) list += (list.empty() ? "" : ", ") + quoted(r);
@@ -265,6 +285,14 @@ std::string format_calibration_file(const CalibrationFile& file) {
   }
   return out;
 }
+
+std::uint32_t content_check(const std::string& fields) {
+  std::uint32_t h = est::kFnv1aOffset;
+  for (const char c : fields) est::fnv1a_add(h, static_cast<std::uint8_t>(c));
+  return h;
+}
+
+}  // namespace
 
 bool write_calibration_file(const std::string& path, const CalibrationFile& file, std::string& error) {
   const std::string text = format_calibration_file(file);

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/config_file.hpp"
@@ -128,6 +130,31 @@ TEST(CalibrationFile, EditedParameterIsRefusedByItsId) {
   // Blanking the id does not get an edit past the check.
   const std::string id_line = "id = \"" + format_calibration_id(example().calibration.id) + "\"";
   EXPECT_TRUE(names(load_calibration_text(replaced(edited, id_line, "id = \"\""), "cal.toml"), "id"));
+}
+
+// The id covers what the estimator uses; the content check covers the rest of what the file
+// claims (how sure the fit was, where and how it was made), so an edited sigma, latitude or
+// residual is refused too. A file from before the check existed still reads.
+TEST(CalibrationFile, EditedSigmaLatitudeOrResidualIsRefusedByTheContentCheck) {
+  const std::string text = format_calibration_file(example());
+  ASSERT_TRUE(load_calibration_text(text, "cal.toml").file);
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"latitude_deg = 52.0", "latitude_deg = 51.0"},
+           {"gyro_g_sensitivity_s_sigma = [[1e-06,", "gyro_g_sensitivity_s_sigma = [[1e-07,"},
+           {"accel_rest_residual_rms_mps2 = 0.001", "accel_rest_residual_rms_mps2 = 0.0001"},
+           {"rest_windows = 600", "rest_windows = 6000"},
+           {"tool = \"driftless-calibrate test\"", "tool = \"by hand\""}}) {
+    const CalibrationLoad load = load_calibration_text(replaced(text, from, to), "cal.toml");
+    EXPECT_FALSE(load.file) << to;
+    EXPECT_TRUE(names(load, "content_check")) << to;
+    EXPECT_FALSE(names(load, "id")) << to;  // no parameter changed
+  }
+  const auto check_at = text.find("content_check = ");
+  ASSERT_NE(check_at, std::string::npos);
+  const std::string older = text.substr(0, check_at) + text.substr(text.find('\n', check_at) + 1);
+  const CalibrationLoad load = load_calibration_text(older, "cal.toml");
+  ASSERT_TRUE(load.file) << (load.issues.empty() ? "" : format_issue(load.issues.front()));
+  EXPECT_EQ(load.file->calibration.id, example().calibration.id);
 }
 
 TEST(CalibrationFile, MissingUnknownForeignAndImplausibleAreNamed) {

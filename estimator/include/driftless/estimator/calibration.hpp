@@ -59,6 +59,13 @@ struct PhysicalSensorParameters {
 // entry of `calibration` is written; the id is left for the caller to compute.
 void set_in_symmetric_gauge(const PhysicalSensorParameters& physical, int sensor, Calibration& calibration);
 
+// 32-bit FNV-1a, one byte at a time: behind calibration_id() and the calibration file's content check.
+inline constexpr std::uint32_t kFnv1aOffset = 2166136261u;
+constexpr void fnv1a_add(std::uint32_t& h, std::uint8_t byte) {
+  h ^= byte;
+  h *= 16777619u;
+}
+
 // A 32-bit FNV-1a over the parameters' bit patterns: the identifier the stream reports. Never 0.
 std::uint32_t calibration_id(const Calibration& calibration);
 
