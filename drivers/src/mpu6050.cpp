@@ -240,12 +240,15 @@ void Mpu6050::enter_running(hal::TimeNs now) {
       return;
     }
   }
+  // Taken before the read that clears DATA_RDY: a sample the chip flags later came after it.
+  const hal::TimeNs emptied_at = clock_.now();
   std::uint8_t status = 0;
   if (const Mpu6050Fault f = read(Register::INT_STATUS, std::span(&status, 1)); f != Mpu6050Fault::none) {
     fail(f, now);
     return;
   }
   now = clock_.now();
+  emptied_at_ = emptied_at;
   state_ = Mpu6050State::running;
   running_since_ = now;
   next_health_check_ = now + config_.health_check_interval;

@@ -74,6 +74,7 @@ Mpu6050Fault Mpu6050::check_next_register() {
 }
 
 Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now) {
+  const hal::TimeNs counted_at = clock_.now();  // the count is latched when this read starts
   std::array<std::uint8_t, 2> count_bytes{};
   if (const Mpu6050Fault f = read(Register::FIFO_COUNTH, count_bytes); f != Mpu6050Fault::none) {
     return read_failed(f, now);
@@ -90,7 +91,10 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
     return fifo_broken(Mpu6050Fault::fifo_misaligned, now);
   }
   const std::size_t available = count / record;
-  if (available == 0) return no_new_data(now);
+  if (available == 0) {
+    emptied_at_ = counted_at;
+    return no_new_data(now);
+  }
 
   const std::size_t n = std::min(available, out.size());
   if (const Mpu6050Fault f = read_fifo_bytes(std::span(fifo_bytes_.data(), n * record)); f != Mpu6050Fault::none) {
@@ -107,8 +111,10 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
     // periods before it.
     const auto age = static_cast<hal::TimeNs>(available - 1 - i) * scales_.sample_period;
     out[i] = decode(r + kAccelOffset, with_temp ? r + kTempOffset : nullptr, r + gyro_offset, now - age);
+    out[i].not_before = emptied_at_;
     stuck = track_stuck(r + kAccelOffset, r + gyro_offset, now) || stuck;
   }
+  if (n == available) emptied_at_ = counted_at;  // what stays behind came after the last drain
   counters_.samples += n;
   if (stuck) {
     ++counters_.stuck_data;
@@ -119,14 +125,20 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
 }
 
 Mpu6050::PollResult Mpu6050::read_data_ready(std::span<ImuSample> out, hal::TimeNs now) {
+  // The chip latches the registers when the burst starts, which can be a register check later
+  // than `now`: the sample is stamped with that start, and was taken after the previous one.
+  const hal::TimeNs burst_at = clock_.now();
   std::array<std::uint8_t, sizeof(DataReadyBurst)> burst{};
   if (const Mpu6050Fault f = read(Register::INT_STATUS, burst); f != Mpu6050Fault::none) {
     return read_failed(f, now);
   }
   consecutive_read_failures_ = 0;
+  const hal::TimeNs previous_emptied_at = emptied_at_;
+  emptied_at_ = burst_at;  // reading INT_STATUS cleared DATA_RDY
   if ((burst[0] & INT_STATUS_BIT::DATA_RDY_INT) == 0) return no_new_data(now);
   const std::uint8_t* r = burst.data() + kBurstRecordOffset;
-  out[0] = decode(r + kAccelOffset, r + kTempOffset, r + kGyroOffsetWithTemp, now);
+  out[0] = decode(r + kAccelOffset, r + kTempOffset, r + kGyroOffsetWithTemp, burst_at);
+  out[0].not_before = previous_emptied_at;
   ++counters_.samples;
   if (track_stuck(r + kAccelOffset, r + kGyroOffsetWithTemp, now)) {
     ++counters_.stuck_data;
@@ -172,6 +184,7 @@ Mpu6050::PollResult Mpu6050::read_failed(Mpu6050Fault fault, hal::TimeNs now) {
   }
   if (config_.mode == ReadMode::fifo) {
     ++counters_.fifo_flushes;
+    emptied_at_ = clock_.now();
     flush_fifo();
   }
   last_fault_ = fault;
@@ -186,6 +199,7 @@ Mpu6050::PollResult Mpu6050::fifo_broken(Mpu6050Fault fault, hal::TimeNs now) {
   // A FIFO with bytes in it is a chip that produces data; the stuck-data clock starts again
   // rather than blaming the chip for a caller that polled too late.
   last_new_data_ = now;
+  emptied_at_ = clock_.now();
   Mpu6050Fault f = flush_fifo();
   std::uint8_t status = 0;
   if (f == Mpu6050Fault::none) f = read(Register::INT_STATUS, std::span(&status, 1));

@@ -165,7 +165,7 @@ void Superloop::read_sensors() {
     if (r.fault == drv::Mpu6050Fault::fifo_overflow || r.fault == drv::Mpu6050Fault::fifo_misaligned) sample_clock_[i].reset();
     for (std::size_t k = 0; k < r.samples; ++k) {
       drv::ImuSample sample = read_buffer_[k];
-      sample.timestamp = sample_clock_[i].stamp(sample.timestamp);
+      sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
       pairer_.push(static_cast<int>(i), sample);
     }
     const drv::Mpu6050State state = imu.state();

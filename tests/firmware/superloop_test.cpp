@@ -26,6 +26,25 @@ TEST(FirmwareSuperloop, DropsExactlyTheSamplesTheChipClocksSlip) {
   }
 }
 
+// Issue 15: in burst mode a chip loses a sample whenever its data-ready comes twice between two
+// reads. The lab unit of seed 1 (sensor 2 0.13 % faster than sensor 1) lost ~7 every 3.8 s; the
+// sample clock drifted ~8 ms/s from its true instants and at 76 s sensor 1's queue overflowed
+// and no pair was ever formed again. Over the whole run every sample must pair but those lost.
+TEST(FirmwareSuperloop, BurstModeKeepsPairingOverMinutes) {
+  fw::UnitConfig config;
+  config.imu.read_mode = fw::ImuReadMode::burst;
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::datasheet), config, 1);
+  ASSERT_TRUE(run.start()) << run.last_error;
+  run.run_for(120.0);
+  const auto pairs = static_cast<double>(run.loop->counters().pairs);
+  EXPECT_EQ(run.loop->pairer().overflow_drops(), 0u);
+  EXPECT_GT(pairs, 0.98 * 120.0 * 200.0);
+  EXPECT_LT(static_cast<double>(run.loop->pairer().unpaired_drops()), 0.02 * pairs);
+  const auto before = run.loop->counters().pairs;
+  run.run_for(1.0);
+  EXPECT_GT(static_cast<double>(run.loop->counters().pairs - before), 0.95 * 200.0) << "pairs still flow at the end";
+}
+
 TEST(FirmwareSuperloop, RunsTheScheduleOnTheServosAndFeedsTheEstimator) {
   SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 2);
   run.keep_samples = true;

@@ -111,6 +111,9 @@ class Mpu6050 {
   bool have_previous_ = false;
   std::uint32_t identical_run_ = 0;
   hal::TimeNs last_new_data_ = 0;
+  // When the chip last held no sample the driver had not read (FIFO drained, DATA_RDY cleared):
+  // every sample read later was taken after it. 0 while not known.
+  hal::TimeNs emptied_at_ = 0;
 
   std::array<std::uint8_t, mpu6050::kFifoSizeBytes> fifo_bytes_{};
 };

@@ -89,7 +89,11 @@ struct Mpu6050Counters {
 
 // One IMU sample in SI units in the sensor's own axes (the package's X/Y/Z markings).
 struct ImuSample {
-  hal::TimeNs timestamp = 0;  // estimated sampling instant on the driver's clock
+  hal::TimeNs timestamp = 0;  // estimated sampling instant on the driver's clock: never before it
+  // The sample was taken after this instant: the chip held nothing unread then (0: not known).
+  // A gap (a lost, withheld or overwritten sample) cannot leave an estimate of the instant that
+  // respects both bounds more than one read interval early.
+  hal::TimeNs not_before = 0;
   std::array<double, 3> gyro_radps{};
   std::array<double, 3> accel_mps2{};
   double temp_c = 0.0;

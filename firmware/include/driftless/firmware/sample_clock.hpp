@@ -8,6 +8,17 @@
 // each is the previous one plus a period stretched by a creep larger than any chip's clock
 // error — and never later than the bound, so the estimate moves continuously and rides just
 // above the true instant.
+//
+// Spacing by one period holds only while no sample is missing. In data-ready (burst) mode a
+// sample is lost whenever the chip's data-ready comes twice between two reads; spacing on
+// regardless put the estimate a whole period early for each one, the creep won back a period
+// only every ~1000 samples, and the estimate fell ever further behind (issue 15: 0.64 s after
+// 76 s, when the other sensor's queue overflowed and pairing stopped for good). So the estimate
+// is also never earlier than the instant the driver knows the sample came after (the chip last
+// held nothing unread), and a gap that puts it there skips whole periods: whatever is lost, the
+// estimate stays within one read interval of the true instant.
+#include <algorithm>
+
 #include "driftless/hal/clock.hpp"
 
 namespace driftless::fw {
@@ -18,9 +29,14 @@ class SampleClock {
   explicit SampleClock(hal::TimeNs period, double creep = 2e-3)
       : step_(period + static_cast<hal::TimeNs>(static_cast<double>(period) * creep)) {}
 
-  hal::TimeNs stamp(hal::TimeNs upper_bound) {
-    const hal::TimeNs predicted = started_ ? last_ + step_ : upper_bound;
-    last_ = predicted < upper_bound ? predicted : upper_bound;
+  // `lower_bound` 0: not known. When the bounds cross (the driver's bound for an older FIFO
+  // record is itself an estimate) the lower one wins: it is a fact about the chip.
+  hal::TimeNs stamp(hal::TimeNs upper_bound, hal::TimeNs lower_bound = 0) {
+    hal::TimeNs predicted = started_ ? last_ + step_ : upper_bound;
+    // Before the lower bound, samples are certainly missing: skip whole periods, which keeps the
+    // sampling phase the estimate had learnt.
+    if (predicted <= lower_bound) predicted += ((lower_bound - predicted) / step_ + 1) * step_;
+    last_ = std::max(std::min(predicted, upper_bound), lower_bound);
     started_ = true;
     return last_;
   }
