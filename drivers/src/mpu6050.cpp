@@ -254,7 +254,7 @@ void Mpu6050::enter_running(hal::TimeNs now) {
   next_health_check_ = now + config_.health_check_interval;
   next_checked_ = 0;
   consecutive_read_failures_ = 0;
-  have_previous_ = false;
+  // The previous record is kept: a chip that comes back from a reset repeating it is still frozen.
   identical_run_ = 0;
   last_new_data_ = now;
 }

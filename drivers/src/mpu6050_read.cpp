@@ -2,7 +2,6 @@
 // the failure handling that goes with them.
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 
 #include "driftless/drivers/mpu6050.hpp"
 
@@ -104,7 +103,6 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
 
   const bool with_temp = config_.fifo_temperature;
   const std::size_t gyro_offset = with_temp ? kGyroOffsetWithTemp : kGyroOffsetNoTemp;
-  bool stuck = false;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* r = fifo_bytes_.data() + i * record;
     // The newest record in the FIFO was sampled within one period of now; older ones at whole
@@ -112,16 +110,11 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
     const auto age = static_cast<hal::TimeNs>(available - 1 - i) * scales_.sample_period;
     out[i] = decode(r + kAccelOffset, with_temp ? r + kTempOffset : nullptr, r + gyro_offset, now - age);
     out[i].not_before = emptied_at_;
-    stuck = track_stuck(r + kAccelOffset, r + gyro_offset, now) || stuck;
+    out[i].repeats_previous = repeats_previous(std::span(r, record), now);
   }
   if (n == available) emptied_at_ = counted_at;  // what stays behind came after the last drain
   counters_.samples += n;
-  if (stuck) {
-    ++counters_.stuck_data;
-    fail(Mpu6050Fault::stuck_data, now);
-    return {n, Mpu6050Fault::stuck_data, false};
-  }
-  return {n, Mpu6050Fault::none, available > n};
+  return judge_freeze({n, Mpu6050Fault::none, available > n}, now);
 }
 
 Mpu6050::PollResult Mpu6050::read_data_ready(std::span<ImuSample> out, hal::TimeNs now) {
@@ -139,40 +132,46 @@ Mpu6050::PollResult Mpu6050::read_data_ready(std::span<ImuSample> out, hal::Time
   const std::uint8_t* r = burst.data() + kBurstRecordOffset;
   out[0] = decode(r + kAccelOffset, r + kTempOffset, r + kGyroOffsetWithTemp, burst_at);
   out[0].not_before = previous_emptied_at;
+  out[0].repeats_previous = repeats_previous(std::span(r, sizeof(FifoRecordWithTemp)), now);
   ++counters_.samples;
-  if (track_stuck(r + kAccelOffset, r + kGyroOffsetWithTemp, now)) {
-    ++counters_.stuck_data;
-    fail(Mpu6050Fault::stuck_data, now);
-    return {1, Mpu6050Fault::stuck_data, false};
-  }
-  return {1, Mpu6050Fault::none, false};
+  return judge_freeze({1, Mpu6050Fault::none, false}, now);
 }
 
-// Noise makes consecutive real samples differ in some gyro or accel bit; a long run of
-// bit-identical ones means the output registers stopped updating.
-bool Mpu6050::track_stuck(const std::uint8_t* accel, const std::uint8_t* gyro, hal::TimeNs now) {
-  std::array<std::uint8_t, 12> motion{};
-  std::memcpy(motion.data(), accel, 6);
-  std::memcpy(motion.data() + 6, gyro, 6);
-  if (have_previous_ && motion == previous_motion_bytes_) {
+// Noise moves some bit of some axis on every sample of a live chip; a record equal to the one
+// before it is the output registers (or the FIFO) no longer updating.
+bool Mpu6050::repeats_previous(std::span<const std::uint8_t> record, hal::TimeNs now) {
+  const bool repeated = have_previous_ && std::equal(record.begin(), record.end(), previous_record_.begin());
+  if (repeated) {
     ++identical_run_;
-  } else {
-    identical_run_ = 1;
-    last_new_data_ = now;
-    previous_motion_bytes_ = motion;
-    have_previous_ = true;
+    return true;
   }
-  return identical_run_ >= config_.stuck_sample_limit;
+  identical_run_ = 1;
+  last_new_data_ = now;
+  std::copy(record.begin(), record.end(), previous_record_.begin());
+  have_previous_ = true;
+  frozen_ = false;  // the data moves again
+  return false;
 }
 
-Mpu6050::PollResult Mpu6050::no_new_data(hal::TimeNs now) {
-  if (now - last_new_data_ > config_.stuck_timeout) {
-    ++counters_.stuck_data;
+// A freeze is reported as soon as it is certain; only one that lasts stuck_timeout costs the
+// chip a re-initialisation, so a short one is over as soon as the data moves.
+Mpu6050::PollResult Mpu6050::judge_freeze(PollResult result, hal::TimeNs now) {
+  const hal::TimeNs without_new_data = now - last_new_data_;
+  const bool frozen = identical_run_ >= config_.stuck_sample_limit ||
+                      without_new_data > static_cast<hal::TimeNs>(config_.stuck_sample_limit) * scales_.sample_period;
+  if (!frozen) return result;
+  if (!frozen_) ++counters_.stuck_data;
+  frozen_ = true;
+  last_fault_ = Mpu6050Fault::stuck_data;
+  result.fault = Mpu6050Fault::stuck_data;
+  if (without_new_data > config_.stuck_timeout) {
     fail(Mpu6050Fault::stuck_data, now);
-    return {0, Mpu6050Fault::stuck_data, false};
+    result.more_available = false;
   }
-  return {0, Mpu6050Fault::none, false};
+  return result;
 }
+
+Mpu6050::PollResult Mpu6050::no_new_data(hal::TimeNs now) { return judge_freeze({0, Mpu6050Fault::none, false}, now); }
 
 // As the Linux driver does, any failed read empties the FIFO: a read that broke off part-way
 // leaves the stream at an unknown record boundary. Persistent failures re-initialise the chip.

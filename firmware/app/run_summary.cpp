@@ -47,16 +47,18 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
   if (facts.wall_seconds > 0.0) out += fmt::format(" ({:.0f}x real time)", facts.unit_seconds / facts.wall_seconds);
   out += "\n";
   if (!facts.calibration.empty()) out += "  " + facts.calibration + "\n";
-  std::uint32_t overflows = 0, i2c = 0, resets = 0;
+  std::uint32_t overflows = 0, i2c = 0, resets = 0, freezes = 0;
   for (int s = 0; s < 2; ++s) {
     const auto& k = loop.imu(s).counters();
     overflows += k.fifo_overflows;
     i2c += k.bus_nacks + k.bus_errors;
     resets += k.resets > 0 ? k.resets - 1 : 0;
+    freezes += k.stuck_data;
   }
   out += fmt::format("  samples: {} dual samples; {} unpaired and {} queue-overflow drops; {} FIFO overflows, {} I2C errors, "
-                     "{} sensor re-initialisations\n",
-                     c.pairs, loop.pairer().unpaired_drops(), loop.pairer().overflow_drops(), overflows, i2c, resets);
+                     "{} sensor re-initialisations, {} data freezes ({} repeated samples withheld), pairing lost {} times\n",
+                     c.pairs, loop.pairer().unpaired_drops(), loop.pairer().overflow_drops(), overflows, i2c, resets, freezes,
+                     c.repeated_samples_withheld, c.pairing_losses);
   out += fmt::format("  frames: {} encoded, {} recorded, {} dropped by a full link, {} link stalls; {} loop overruns, "
                      "{} data-ready timeouts, {} servo command errors\n",
                      loop.publisher().frames_encoded(), facts.frames_recorded, loop.tx().frames_dropped(), facts.link_stalls,

@@ -3,7 +3,10 @@
 namespace driftless::fw {
 
 void SamplePairer::push(int sensor, const drv::ImuSample& sample) {
-  if (!queue_[static_cast<std::size_t>(sensor)].push(sample)) ++overflow_drops_;
+  if (!queue_[static_cast<std::size_t>(sensor)].push(sample)) {
+    ++overflow_drops_;
+    ++drops_since_pair_;
+  }
 }
 
 bool SamplePairer::pop(SamplePair& pair) {
@@ -15,14 +18,17 @@ bool SamplePairer::pop(SamplePair& pair) {
     if (t1 - t2 > half_period_) {
       q2.pop();  // sensor 2's head is older than anything sensor 1 still has
       ++unpaired_drops_;
+      ++drops_since_pair_;
     } else if (t2 - t1 > half_period_) {
       q1.pop();
       ++unpaired_drops_;
+      ++drops_since_pair_;
     } else {
       pair.sensor[0] = q1.front();
       pair.sensor[1] = q2.front();
       q1.pop();
       q2.pop();
+      drops_since_pair_ = 0;
       return true;
     }
   }

@@ -100,9 +100,19 @@ void Superloop::iterate() {
   read_sensors();
   SamplePair pair;
   while (pairer_.pop(pair)) process(&pair.sensor[0], &pair.sensor[1]);
-  // A sensor that stopped answering must not stop the unit: the other one carries on alone.
+  // Pairing that has failed must not stop the stream silently: it is flagged (HEARTBEAT critical,
+  // sensor 2 stale), sensor 1 carries on alone, and both sample clocks start again from their
+  // bounds so the pairs can come back.
+  if (pairer_.pairing_lost() && !pairing_lost_) {
+    ++counters_.pairing_losses;
+    for (SampleClock& c : sample_clock_) c.reset();
+    pairer_.clear(1);  // stamped by the clock that went wrong
+  }
+  pairing_lost_ = pairer_.pairing_lost();
+  // A sensor that stopped answering or froze must not stop the unit: the other carries on alone.
   for (int i = 0; i < 2; ++i) {
-    if (imu_[static_cast<std::size_t>(1 - i)]->state() == drv::Mpu6050State::running) continue;
+    const bool partner_missing = !delivering(static_cast<std::size_t>(1 - i)) || (pairing_lost_ && i == 0);
+    if (!partner_missing) continue;
     drv::ImuSample single;
     while (pairer_.pop_single(i, single)) process(i == 0 ? &single : nullptr, i == 1 ? &single : nullptr);
   }
@@ -165,6 +175,11 @@ void Superloop::read_sensors() {
     if (r.fault == drv::Mpu6050Fault::fifo_overflow || r.fault == drv::Mpu6050Fault::fifo_misaligned) sample_clock_[i].reset();
     for (std::size_t k = 0; k < r.samples; ++k) {
       drv::ImuSample sample = read_buffer_[k];
+      // A frozen chip's repeat is no measurement: it must not reach the estimator as fresh.
+      if (sample.repeats_previous) {
+        ++counters_.repeated_samples_withheld;
+        continue;
+      }
       sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
       pairer_.push(static_cast<int>(i), sample);
     }
@@ -243,6 +258,11 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
   if (observer_ != nullptr) observer_->on_sample(s, out);
 }
 
+bool Superloop::delivering(std::size_t sensor) const {
+  const drv::Mpu6050& imu = *imu_[sensor];
+  return imu.state() == drv::Mpu6050State::running && !imu.data_frozen();
+}
+
 UnitHealth Superloop::health() const {
   UnitHealth h;
   h.schedule_state = schedule_state_;
@@ -252,8 +272,9 @@ UnitHealth Superloop::health() const {
     h.i2c_errors[i] = c.bus_nacks + c.bus_errors;
     h.fifo_overflows[i] = c.fifo_overflows;
     h.sensor_resets[i] = c.resets > 0 ? c.resets - 1 : 0;  // the first reset is the bring-up
-    if (imu_[i]->state() != drv::Mpu6050State::running) h.critical = true;
+    if (!delivering(i)) h.critical = true;
   }
+  if (pairing_lost_) h.critical = true;
   h.pairing_drops = pairer_.unpaired_drops() + pairer_.overflow_drops();
   const mav::ParserStats& rx = commands_.parser_stats();
   h.rx_bad_frames = static_cast<std::uint32_t>(rx.crc_errors + rx.length_errors + rx.incompatible_frames);

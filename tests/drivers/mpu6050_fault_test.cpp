@@ -241,5 +241,43 @@ TEST(DriversMpu6050Faults, FrozenOutputRegistersAreStuckInDataReadyMode) {
   EXPECT_GE(driver.counters().resets, 2U);
 }
 
+// Issue 15: a 0.1 s freeze was 20 fresh-looking samples. Every repeat is marked as it comes, the
+// freeze is reported within stuck_sample_limit samples, and a freeze shorter than stuck_timeout
+// ends when the data moves, without re-initialising the chip.
+TEST(DriversMpu6050Faults, AShortFreezeIsFoundWithinAFewSamplesAndEndsWhenTheDataMoves) {
+  for (const ReadMode mode : {ReadMode::data_ready, ReadMode::fifo}) {
+    RampSource source;
+    Mpu6050Rig rig(source);
+    Mpu6050Config c;
+    c.mode = mode;
+    Mpu6050 driver(rig.bus, rig.clock, c);
+    ASSERT_TRUE(driver.bring_up(1'000'000'000));
+    rig.run(driver, 100 * kMs, 5 * kMs);
+    ASSERT_FALSE(driver.data_frozen());
+    const hal::TimeNs frozen_at = rig.clock.now();
+    rig.model.stick_data_until(frozen_at + 100 * kMs);
+    std::vector<ImuSample> buffer(128);
+    hal::TimeNs found_at = 0;
+    int fresh_while_frozen = 0;
+    while (rig.clock.now() < frozen_at + 100 * kMs) {
+      const Mpu6050::PollResult r = driver.poll(buffer);
+      for (std::size_t k = 0; k < r.samples; ++k) fresh_while_frozen += buffer[k].repeats_previous ? 0 : 1;
+      if (found_at == 0 && driver.data_frozen()) found_at = rig.clock.now();
+      rig.clock.sleep_until(rig.clock.now() + 5 * kMs);
+    }
+    const char* name = mode == ReadMode::fifo ? "fifo" : "data-ready";
+    ASSERT_NE(found_at, 0) << name;
+    EXPECT_LE(found_at - frozen_at, static_cast<hal::TimeNs>(c.stuck_sample_limit + 1) * 5 * kMs) << name;
+    EXPECT_LE(fresh_while_frozen, 1) << name << ": the sample in flight when it froze, no more";
+    EXPECT_EQ(driver.counters().stuck_data, 1U) << name;
+    const std::vector<ImuSample> after = rig.run(driver, 100 * kMs, 5 * kMs);
+    EXPECT_FALSE(driver.data_frozen()) << name;
+    EXPECT_GT(after.size(), 15U) << name;
+    // The first poll after the end can come before the chip's next sample.
+    for (std::size_t k = 1; k < after.size(); ++k) EXPECT_FALSE(after[k].repeats_previous) << name << " sample " << k;
+    EXPECT_EQ(driver.counters().resets, 1U) << name << ": a short freeze is waited out";
+  }
+}
+
 }  // namespace
 }  // namespace driftless::drv

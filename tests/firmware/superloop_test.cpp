@@ -43,6 +43,71 @@ TEST(FirmwareSuperloop, BurstModeKeepsPairingOverMinutes) {
   const auto before = run.loop->counters().pairs;
   run.run_for(1.0);
   EXPECT_GT(static_cast<double>(run.loop->counters().pairs - before), 0.95 * 200.0) << "pairs still flow at the end";
+  // Two minutes of live noise: no freeze is reported and no sample is withheld as a repeat.
+  EXPECT_EQ(run.loop->imu(0).counters().stuck_data + run.loop->imu(1).counters().stuck_data, 0u);
+  EXPECT_EQ(run.loop->counters().repeated_samples_withheld, 0u);
+  EXPECT_EQ(run.loop->counters().pairing_losses, 0u);
+}
+
+// Issue 15: 0.1 s of frozen data went out as ~20 fresh samples. Now the frozen sensor is found
+// within a few samples, none of its repeats reaches the estimator, the other sensor carries the
+// output alone (flagged), and the pairs come back when the data moves.
+TEST(FirmwareSuperloop, AShortFreezeOfEitherSensorIsFlaggedAndNeverFedAsFresh) {
+  constexpr std::uint16_t kFresh[2] = {0x03, 0x18};  // gyro and accel fresh bits of sensor 1, 2
+  for (const fw::ImuReadMode mode : {fw::ImuReadMode::fifo, fw::ImuReadMode::burst}) {
+    for (int frozen = 0; frozen < 2; ++frozen) {
+      const auto name = ::testing::Message() << (mode == fw::ImuReadMode::fifo ? "fifo" : "burst") << ", sensor " << frozen + 1;
+      auto unit = SimRun::scenario("lab", sim::UnitPreset::datasheet);
+      sim::Fault freeze;
+      freeze.at = 3 * hal::kNsPerSecond;
+      freeze.kind = sim::FaultKind::stuck_data;
+      freeze.target = frozen;
+      freeze.duration = 100'000'000;
+      unit.faults = {freeze};
+      fw::UnitConfig config;
+      config.imu.read_mode = mode;
+      SimRun run(unit, config, 7);
+      run.keep_samples = true;
+      ASSERT_TRUE(run.start()) << run.last_error;
+      run.run_for(5.0);
+      const double boot_s = hal::to_seconds(run.loop->boot_time());
+      const double freeze_s = hal::to_seconds(freeze.at) - boot_s;
+      const double period_s = 1.0 / 200.0;
+      const std::size_t f = static_cast<std::size_t>(frozen);
+      int fresh_while_frozen = 0, flagged = 0, in_window = 0;
+      for (std::size_t k = 1; k < run.samples.size(); ++k) {
+        const fw::StreamSample& s = run.samples[k];
+        const bool fresh = (s.sample_flags & kFresh[f]) != 0;
+        const double t = s.input.t_s;
+        if (t > freeze_s + 1.5 * period_s && t < freeze_s + 0.1) {
+          ++in_window;
+          fresh_while_frozen += fresh ? 1 : 0;
+          if (!fresh && (run.outputs[k].flags & est::output_flags::degraded) != 0) ++flagged;
+        }
+        // No sample of the frozen sensor enters the estimator as fresh twice with the same value.
+        const fw::StreamSample& p = run.samples[k - 1];
+        if (fresh && (p.sample_flags & kFresh[f]) != 0) {
+          ASSERT_FALSE(s.input.gyro_radps[f] == p.input.gyro_radps[f] && s.input.accel_mps2[f] == p.input.accel_mps2[f])
+              << name << " t=" << t;
+        }
+      }
+      const auto& c = run.loop->imu(frozen).counters();
+      EXPECT_EQ(c.stuck_data, 1u) << name;
+      EXPECT_EQ(c.resets, 1u) << name << ": a 0.1 s freeze is waited out, not a re-initialisation";
+      EXPECT_LE(fresh_while_frozen, static_cast<int>(run.loop->imu(frozen).config().stuck_sample_limit)) << name;
+      EXPECT_GT(in_window, 15) << name << ": the other sensor kept the output going";
+      EXPECT_GE(flagged, in_window - static_cast<int>(run.loop->imu(frozen).config().stuck_sample_limit)) << name;
+      EXPECT_FALSE(run.loop->imu(frozen).data_frozen()) << name;
+      // Recovered: the last second is dual samples again.
+      int dual = 0, last_second = 0;
+      for (const fw::StreamSample& s : run.samples) {
+        if (s.input.t_s < run.samples.back().input.t_s - 1.0) continue;
+        ++last_second;
+        dual += (s.sample_flags & (kFresh[0] | kFresh[1])) == (kFresh[0] | kFresh[1]) ? 1 : 0;
+      }
+      EXPECT_GT(dual, 0.97 * last_second) << name;
+    }
+  }
 }
 
 TEST(FirmwareSuperloop, RunsTheScheduleOnTheServosAndFeedsTheEstimator) {

@@ -56,6 +56,9 @@ class Mpu6050 {
   const Mpu6050Config& config() const { return config_; }
   const Mpu6050RegisterTable& register_table() const { return table_; }
   std::uint8_t last_who_am_i() const { return last_who_am_i_; }
+  // The chip's data stopped moving (stuck_sample_limit repeats, or as many periods without a
+  // sample), and has not moved since; it stays set through a re-initialisation.
+  bool data_frozen() const { return frozen_; }
   std::size_t record_bytes() const;  // bytes per FIFO record (12 or 14), or per data-ready burst (15)
   hal::TimeNs next_step_time() const { return deadline_; }  // when bring-up next wants to run
 
@@ -76,7 +79,8 @@ class Mpu6050 {
   PollResult read_failed(Mpu6050Fault fault, hal::TimeNs now);
   PollResult fifo_broken(Mpu6050Fault fault, hal::TimeNs now);
   PollResult no_new_data(hal::TimeNs now);
-  bool track_stuck(const std::uint8_t* accel, const std::uint8_t* gyro, hal::TimeNs now);
+  bool repeats_previous(std::span<const std::uint8_t> record, hal::TimeNs now);
+  PollResult judge_freeze(PollResult result, hal::TimeNs now);
 
   // Bus access; each returns the fault class of a failed transfer (none on success).
   Mpu6050Fault write(mpu6050::Register r, std::uint8_t value);
@@ -107,9 +111,10 @@ class Mpu6050 {
   std::size_t next_checked_ = 0;  // index into table_, or table_.size() for INT_STATUS
   std::uint32_t consecutive_read_failures_ = 0;
 
-  std::array<std::uint8_t, 12> previous_motion_bytes_{};
+  std::array<std::uint8_t, sizeof(mpu6050::FifoRecordWithTemp)> previous_record_{};
   bool have_previous_ = false;
   std::uint32_t identical_run_ = 0;
+  bool frozen_ = false;
   hal::TimeNs last_new_data_ = 0;
   // When the chip last held no sample the driver had not read (FIFO drained, DATA_RDY cleared):
   // every sample read later was taken after it. 0 while not known.

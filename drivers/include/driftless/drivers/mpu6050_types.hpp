@@ -29,9 +29,11 @@ struct Mpu6050Config {
   std::uint8_t sample_rate_divider = 4;  // 1 kHz / (1 + 4) = 200 Hz with the DLPF on
   ReadMode mode = ReadMode::fifo;
   bool fifo_temperature = true;  // 14-byte FIFO records instead of 12
-  // Stuck data: this many consecutive gyro+accel samples bit-identical, or no new sample for
-  // stuck_timeout. Noise alone makes two consecutive real samples differ on some axis.
-  std::uint32_t stuck_sample_limit = 50;
+  // Frozen data: this many consecutive samples bit-identical (whole record: accel, temperature,
+  // gyro), or no sample for as many periods. A live chip's noise moves some bit on every sample;
+  // 4 keeps a false alarm below once in 10^4 hours at any range (docs/drivers.md, "Frozen data").
+  std::uint32_t stuck_sample_limit = 4;
+  // Frozen this long: the chip is re-initialised (a short freeze is only waited out).
   hal::TimeNs stuck_timeout = 200'000'000;
   hal::TimeNs health_check_interval = 20'000'000;  // one config register read back per interval
   std::uint32_t consecutive_read_failures_before_reset = 10;
@@ -61,7 +63,7 @@ enum class Mpu6050Fault : std::uint8_t {
   config_mismatch,   // a configured register read back different (a chip reset behind our back)
   fifo_overflow,     // INT_STATUS.FIFO_OFLOW or FIFO_COUNT >= 1024: the oldest samples are lost
   fifo_misaligned,   // FIFO_COUNT not a whole number of records: record boundaries are lost
-  stuck_data,        // identical samples for too long, or no new sample at all
+  stuck_data,        // the data froze: identical samples, or no new sample at all
   buffer_too_small,  // caller's buffer holds no sample: nothing read, FIFO left intact
   invalid_config,    // address not 0x68/0x69 or a zero limit in Mpu6050Config
 };
@@ -80,7 +82,7 @@ struct Mpu6050Counters {
   std::uint32_t config_mismatches = 0;
   std::uint32_t fifo_overflows = 0;
   std::uint32_t fifo_misalignments = 0;
-  std::uint32_t stuck_data = 0;
+  std::uint32_t stuck_data = 0;     // freezes: counted when found, once until the data moves again
   std::uint32_t resets = 0;         // DEVICE_RESET commands issued, the first included
   std::uint32_t fifo_flushes = 0;   // FIFO resets after start-up, whatever the cause
   std::uint64_t samples = 0;        // samples delivered to callers
@@ -98,6 +100,8 @@ struct ImuSample {
   std::array<double, 3> accel_mps2{};
   double temp_c = 0.0;
   bool temp_valid = false;  // false when the FIFO carries no temperature
+  // Bit-identical to the chip's previous sample: what a frozen chip returns, no new measurement.
+  bool repeats_previous = false;
 };
 
 // Scale factors derived from what the chip's range registers read back, never from the request.

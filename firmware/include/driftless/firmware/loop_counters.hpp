@@ -14,6 +14,8 @@ struct LoopCounters {
   std::uint32_t jitter_max_us = 0;        // largest |edge − expected| over the last full second
   std::uint32_t servo_errors = 0;
   std::uint32_t sensor_restarts = 0;      // a driver left the running state
+  std::uint32_t repeated_samples_withheld = 0;  // bit-identical to the chip's previous: frozen data
+  std::uint32_t pairing_losses = 0;       // SamplePairer::pairing_lost() became true
 };
 
 }  // namespace driftless::fw

@@ -46,6 +46,9 @@ struct SamplePair {
 class SamplePairer {
  public:
   static constexpr std::size_t kQueueCapacity = 128;
+  // A clock slip drops one sample and the start-up stagger ~11; this many drops without a pair
+  // in between (0.2 s of one sensor at 200 Hz) is pairing that has failed, whatever the cause.
+  static constexpr std::uint32_t kDropsBeforePairingLost = 40;
 
   explicit SamplePairer(hal::TimeNs sample_period) : half_period_(sample_period / 2) {}
 
@@ -57,6 +60,8 @@ class SamplePairer {
   // Forget a sensor's queue (its driver re-initialised: the FIFO history is gone).
   void clear(int sensor);
 
+  // Both sensors deliver but their samples no longer pair: the caller must say so and resync.
+  bool pairing_lost() const { return drops_since_pair_ >= kDropsBeforePairingLost; }
   std::uint32_t unpaired_drops() const { return unpaired_drops_; }
   std::uint32_t overflow_drops() const { return overflow_drops_; }
 
@@ -65,6 +70,7 @@ class SamplePairer {
   std::array<FixedQueue<drv::ImuSample, kQueueCapacity>, 2> queue_;
   std::uint32_t unpaired_drops_ = 0;
   std::uint32_t overflow_drops_ = 0;
+  std::uint32_t drops_since_pair_ = 0;
 };
 
 }  // namespace driftless::fw

@@ -37,7 +37,7 @@ struct UnitHealth {
   std::uint32_t rx_bad_frames = 0;
   std::uint32_t rx_unknown_messages = 0;
   std::uint32_t calibration_id = 0;
-  bool critical = false;  // a sensor is not running: HEARTBEAT says MAV_STATE_CRITICAL
+  bool critical = false;  // a sensor is not running or its data froze: HEARTBEAT says MAV_STATE_CRITICAL
 };
 
 struct StreamRates {

@@ -66,6 +66,8 @@ class Superloop final : public CommandTarget {
   void process(const drv::ImuSample* first, const drv::ImuSample* second);
   void command_servos(const std::array<double, 2>& command);
   UnitHealth health() const;
+  // Running and its data moving: only then does its sample wait for a partner.
+  bool delivering(std::size_t sensor) const;
   void track_jitter(hal::TimeNs edge);
 
   Board board_;
@@ -98,6 +100,7 @@ class Superloop final : public CommandTarget {
   std::array<double, 2> scheduled_{0.0, 0.0};  // what the schedule asked for
   std::array<double, 2> commanded_{0.0, 0.0};  // what the servo's real pulse commands: used to de-rotate
   bool servos_commanded_ = false;
+  bool pairing_lost_ = false;
   std::uint32_t sample_seq_ = 0;
   std::uint16_t last_output_flags_ = 0;
   std::uint8_t schedule_state_ = 0;
