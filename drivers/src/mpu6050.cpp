@@ -240,18 +240,21 @@ void Mpu6050::enter_running(hal::TimeNs now) {
       return;
     }
   }
+  // Taken before the read that clears DATA_RDY: a sample the chip flags later came after it.
+  const hal::TimeNs emptied_at = clock_.now();
   std::uint8_t status = 0;
   if (const Mpu6050Fault f = read(Register::INT_STATUS, std::span(&status, 1)); f != Mpu6050Fault::none) {
     fail(f, now);
     return;
   }
   now = clock_.now();
+  emptied_at_ = emptied_at;
   state_ = Mpu6050State::running;
   running_since_ = now;
   next_health_check_ = now + config_.health_check_interval;
   next_checked_ = 0;
   consecutive_read_failures_ = 0;
-  have_previous_ = false;
+  // The previous record is kept: a chip that comes back from a reset repeating it is still frozen.
   identical_run_ = 0;
   last_new_data_ = now;
 }
