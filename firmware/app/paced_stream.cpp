@@ -11,11 +11,14 @@ hal::StreamResult PacedStream::write(std::span<const std::uint8_t> bytes) {
       continue;
     }
     if (r.status != hal::StreamResult::Status::would_block) return {r.status, written};
+    if (reader_absent_) return {hal::StreamResult::Status::ok, written};  // the caller queues or drops and counts
     if (!port_.wait_writable(timeout_ms_)) {
       ++stalls_;
+      reader_absent_ = true;
       break;  // the caller keeps the rest queued (or drops and counts it when its queue fills)
     }
   }
+  if (written == bytes.size()) reader_absent_ = false;  // the reader drains the port again
   return {hal::StreamResult::Status::ok, written};
 }
 

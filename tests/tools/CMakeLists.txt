@@ -7,6 +7,7 @@ driftless_add_gtest(tools_tests
     replay_test.cpp
     report_test.cpp
     command_line_test.cpp
+    firmware_link_test.cpp
   LIBS driftless::runfiles driftless::hal_posix driftless::unit_config
   LABELS tools)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
