@@ -78,6 +78,9 @@
       <entry value="128" name="DRIFTLESS_OUTPUT_FLAGS_FILTER_RECOVERED">
         <description>A run of rejected updates (a bias step, e.g. a shock) made the filter widen its covariance.</description>
       </entry>
+      <entry value="256" name="DRIFTLESS_OUTPUT_FLAGS_SERVO_FAULT">
+        <description>A servo turned without a command, or came to rest far from its command: its sensor is left out of the output and the filters until it is seen at rest in place again (its sensorN_used bit is clear).</description>
+      </entry>
     </enum>
     <enum name="DRIFTLESS_SCHEDULE_STATE">
       <description>The four-state rotation schedule (theta1, theta2); the schedule runs 0, 1, 2, 3, 0, ...</description>

@@ -9,13 +9,29 @@ Estimator<Scalar>::Estimator(const EstimatorConfig& config)
       correction_{sensor_correction<Scalar>(config.sensor_calibration[0]), sensor_correction<Scalar>(config.sensor_calibration[1])},
       settle_(config.schedule.settle_s),
       gyro_(config.gyro, nominal_dt_s_),
-      accel_(config.accel, nominal_dt_s_, landing_sigma_in_use(config)) {}
+      accel_(config.accel, nominal_dt_s_, landing_sigma_in_use(config)),
+      watch_(config.geometry, config.sample_rate_hz) {}
 
 template <typename Scalar>
 void Estimator<Scalar>::follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad) {
   out_.settled = settle_.update(t_s, {static_cast<double>(command_rad[0]), static_cast<double>(command_rad[1])});
   for (int i = 0; i < kSensorCount; ++i) {
-    if (settle_.commanded(i)) accel_.renew_landing(i);
+    if (!settle_.commanded(i)) continue;
+    accel_.renew_landing(i);
+    watch_.commanded(i, settle_.commanded(1 - i));
+  }
+}
+
+template <typename Scalar>
+void Estimator<Scalar>::watch_servos(double t_s) {
+  const Scalar gyro_sigma = gyro_.sigma(0).norm() + gyro_.sigma(1).norm();
+  const Scalar accel_sigma = accel_.sigma(0).norm() + accel_.sigma(1).norm();
+  const typename ServoWatch<Scalar>::Finding finding =
+      watch_.observe(out_.sensor_gyro_radps[0] - out_.sensor_gyro_radps[1], out_.sensor_accel_mps2[0] - out_.sensor_accel_mps2[1],
+                     gyro_sigma, accel_sigma);
+  if (finding.moved >= 0) {
+    settle_.restart(finding.moved, t_s);
+    accel_.renew_landing(finding.moved);  // wherever it went, it is a new landing
   }
 }
 
@@ -53,6 +69,7 @@ void Estimator<Scalar>::reset() {
   gyro_.reset();
   accel_.reset();
   settle_.reset();
+  watch_.reset();
   has_previous_ = false;
 }
 
@@ -121,7 +138,9 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     accel_b[k].noalias() = rotation[k] * corrected.accel;
   }
 
-  if (out_.settled[0] && out_.settled[1]) {
+  const bool at_rest = out_.settled[0] && out_.settled[1];
+  const bool watch_holds_out = watch_.holds_out(0) || watch_.holds_out(1);
+  if (at_rest && !watch_holds_out) {
     out_.flags |= output_flags::filter_updated;
     const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);
     const BiasUpdate a = accel_.update(accel_b[0] - accel_b[1], rotation[0], rotation[1], landing_columns(accel_b));
@@ -135,11 +154,23 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     out_.sensor_gyro_radps[k].noalias() = gyro_b[k] - rotation[k] * gyro_.bias(i);
     out_.sensor_accel_mps2[k].noalias() = accel_b[k] - rotation[k] * accel_.bias(i);
   }
+  if (at_rest) watch_servos(sample.t_s);
+  // A sensor the watch holds out is used only while the other one is turning as commanded: its
+  // error is a fixed mis-rotation of the body's rate, the other's a swing of hundreds of °/s.
+  std::array<bool, kSensorCount> usable = out_.settled;
+  for (int i = 0; i < kSensorCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!watch_.holds_out(i)) continue;
+    out_.flags |= output_flags::servo_fault;
+    out_.settled[k] = false;
+    if (usable[1 - k]) usable[k] = false;
+  }
+  if (usable[0] != out_.settled[0] || usable[1] != out_.settled[1]) out_.flags |= output_flags::degraded;
 
   // The mean of the settled sensors; while one is in transit its commanded angle is not its
   // true angle, so the other alone. With neither settled (start-up) the mean, flagged degraded.
-  const bool use1 = out_.settled[0] || !out_.settled[1];
-  const bool use2 = out_.settled[1] || !out_.settled[0];
+  const bool use1 = usable[0] || !usable[1];
+  const bool use2 = usable[1] || !usable[0];
   if (use1 && use2) {
     out_.gyro_radps = Scalar(0.5) * (out_.sensor_gyro_radps[0] + out_.sensor_gyro_radps[1]);
     out_.accel_mps2 = Scalar(0.5) * (out_.sensor_accel_mps2[0] + out_.sensor_accel_mps2[1]);

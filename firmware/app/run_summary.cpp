@@ -76,6 +76,9 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
                        a.landing_angle(0) * kDegPerRad, a.landing_sigma(0) * kDegPerRad, a.landing_angle(1) * kDegPerRad,
                        a.landing_sigma(1) * kDegPerRad);
   }
+  const auto& watch = loop.estimator().servo_watch();
+  out += fmt::format("  servo watch: servo 1 turned uncommanded {} times, rested misplaced {} times; servo 2 {} and {}\n",
+                     watch.uncommanded_motions(0), watch.misplacements(0), watch.uncommanded_motions(1), watch.misplacements(1));
   const std::optional<sim::TruthSample> none;
   const auto& truth = truth_window != nullptr ? truth_window->latest() : none;
   if (truth) {

@@ -9,6 +9,7 @@
 
 #include "driftless/estimator/bias_filter.hpp"
 #include "driftless/estimator/estimator_config.hpp"
+#include "driftless/estimator/servo_watch.hpp"
 #include "driftless/estimator/settle_tracker.hpp"
 
 namespace driftless::est {
@@ -35,6 +36,7 @@ inline constexpr std::uint16_t accel_rejected = 1u << 4;   // accel innovation f
 inline constexpr std::uint16_t degraded = 1u << 5;         // no sensor settled, or only one delivered the sample
 inline constexpr std::uint16_t timing_anomaly = 1u << 6;   // sample interval non-positive or > 5× nominal
 inline constexpr std::uint16_t filter_recovered = 1u << 7;  // covariance widened after a run of rejections
+inline constexpr std::uint16_t servo_fault = 1u << 8;       // a servo turned uncommanded or rests far off: its sensor is out
 }  // namespace output_flags
 
 // The longest interval between two samples over which the filter lets the biases wander; a longer
@@ -71,6 +73,7 @@ class Estimator {
 
   const BiasFilter<Scalar>& gyro_filter() const { return gyro_; }
   const BiasFilter<Scalar>& accel_filter() const { return accel_; }
+  const ServoWatch<Scalar>& servo_watch() const { return watch_; }
   const EstimatorConfig& config() const { return config_; }
   std::uint32_t timing_anomalies() const { return timing_anomalies_; }
 
@@ -87,7 +90,10 @@ class Estimator {
   SettleTracker settle_;
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;
+  ServoWatch<Scalar> watch_;
   void advance_time(double t_s);
+  // The servo watch on a sample where both servos are at rest; a servo found turning settles again.
+  void watch_servos(double t_s);
   // The settle state, and a fresh landing for every servo whose command changed.
   void follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad);
   void observe_temperature(int sensor, const Sample& sample);

@@ -14,6 +14,8 @@ class SettleTracker {
 
   std::array<bool, kSensorCount> update(double t_s, const std::array<double, kSensorCount>& command_rad);
   void reset() { started_ = false; }
+  // Sensor i's servo was seen moving at t_s without a command: it settles again from there.
+  void restart(int sensor, double t_s) { changed_at_s_[static_cast<std::size_t>(sensor)] = t_s; }
   // Whether sensor i's command changed at the last update() (the first command counts).
   bool commanded(int sensor) const { return commanded_[static_cast<std::size_t>(sensor)]; }
 
