@@ -134,6 +134,63 @@ TEST(MavlinkParser, SequenceWrapIsNotAGap) {
   EXPECT_EQ(parser.stats().sequence_gaps, 0U);
 }
 
+// A sender that sets the signed flag but sends no signature (or noise in which a header and its
+// CRC match by chance): the 13 bytes after the CRC are not covered by it and may be the next frame.
+TEST(MavlinkParser, FrameRightAfterASignedFrameWithoutItsSignatureIsKept) {
+  Encoder encoder(3, 4);
+  auto claims_signature = test::encode_frame(encoder, test::distinct_nonzero_message<msg::DriftlessBias>());
+  claims_signature[2] = incompat_flag_signed;
+  reseal(claims_signature, msg::DriftlessBias::info.crc_extra);
+  std::vector<std::uint8_t> stream = claims_signature;
+  Encoder unit(7, 1);
+  append(stream, test::encode_frame(unit, msg::Heartbeat{}));
+
+  Parser parser;
+  const auto frames = test::parse_all(parser, stream);
+  ASSERT_EQ(frames.size(), 2U);
+  EXPECT_EQ(frames[0].message_id, msg::DriftlessBias::info.id);
+  EXPECT_EQ(frames[1].message_id, msg::Heartbeat::info.id);
+  EXPECT_EQ(frames[1].system_id, 7);
+}
+
+// The tester's case: ten header bytes of a zero-length HEARTBEAT claiming a signature, CRC right
+// by chance. No MAVLink 2 sender writes a zero-length payload (the first byte is never truncated).
+TEST(MavlinkParser, ZeroLengthSignedFrameDoesNotSwallowTheNextFrame) {
+  std::vector<std::uint8_t> stream = {magic_v2, 0, incompat_flag_signed, 0, 0, 1, 1, 0, 0, 0, 0, 0};
+  reseal(stream, msg::Heartbeat::info.crc_extra);
+  Encoder unit(7, 1);
+  append(stream, test::encode_frame(unit, test::distinct_nonzero_message<msg::DriftlessStatus>()));
+
+  Parser parser;
+  const auto frames = test::parse_all(parser, stream);
+  ASSERT_EQ(frames.size(), 1U);
+  EXPECT_EQ(frames[0].message_id, msg::DriftlessStatus::info.id);
+  EXPECT_EQ(frames[0].system_id, 7);
+  EXPECT_EQ(parser.stats().length_errors, 1U);
+}
+
+// Gaps that straddle the 255 -> 0 wrap, and more lost frames in all than one byte counts.
+TEST(MavlinkParser, SequenceGapsAcrossTheWrapAddUpBeyond255) {
+  Encoder unit(1, 1);
+  std::vector<std::uint8_t> stream;
+  std::uint64_t expected_lost = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto frame = test::encode_frame(unit, msg::Heartbeat{});
+    const bool lost = (i % 256) >= 250 || (i % 256) < 3 || i % 7 == 0;  // runs of 9 around every wrap
+    if (lost && i > 0) {
+      ++expected_lost;
+    } else {
+      append(stream, frame);
+    }
+  }
+  Parser parser;
+  test::parse_all(parser, stream);
+  ASSERT_GT(expected_lost, 255U);
+  EXPECT_EQ(parser.stats().sequence_gaps, expected_lost);
+  ASSERT_EQ(parser.sources().size(), 1U);
+  EXPECT_EQ(parser.sources()[0].lost, expected_lost);
+}
+
 TEST(MavlinkParser, ByteAtATimeEqualsWholeBuffer) {
   Encoder encoder(1, 1);
   std::vector<std::uint8_t> stream;

@@ -35,6 +35,13 @@ void Parser::consume_front(std::size_t count) {
   size_ -= count;
 }
 
+void Parser::reject_candidate(std::uint64_t& error_counter) {
+  // A candidate inside bytes already accounted for (an unknown frame, a signature) is only part of
+  // them, not a frame that arrived damaged.
+  if (unverified_bytes_ == 0) ++error_counter;
+  drop_front(1);
+}
+
 bool Parser::extract(Frame& out) {
   while (size_ > 0) {
     if (!is_start_byte(buffer_[0])) {
@@ -52,22 +59,23 @@ bool Parser::extract(Frame& out) {
     }
     const std::uint8_t incompat_flags = v2 ? buffer_[2] : 0;
     if ((incompat_flags & static_cast<std::uint8_t>(~known_incompat_flags)) != 0) {
-      ++stats_.incompatible_frames;  // the spec requires dropping these; it may also be garbage
-      drop_front(1);
+      reject_candidate(stats_.incompatible_frames);  // the spec requires dropping these; it may also be garbage
       continue;
     }
     const std::size_t payload_length = buffer_[1];
     const std::uint32_t message_id =
         v2 ? static_cast<std::uint32_t>(buffer_[7] | (buffer_[8] << 8) | (buffer_[9] << 16)) : buffer_[5];
     const MessageInfo* info = find_message(messages_, message_id);
-    if (info != nullptr && payload_length > info->max_payload_length) {
-      ++stats_.length_errors;  // decided from the header alone, so resync starts early
-      drop_front(1);
+    // Decided from the header alone, so resync starts early. A MAVLink 2 sender never truncates
+    // the first payload byte, so a zero length is no frame either.
+    if (info != nullptr && (payload_length > info->max_payload_length || (v2 && payload_length == 0))) {
+      reject_candidate(stats_.length_errors);
       continue;
     }
     const bool is_signed = (incompat_flags & incompat_flag_signed) != 0;
     const std::size_t crc_offset = header_length + payload_length;
-    const std::size_t total = crc_offset + checksum_length + (is_signed ? signature_length : 0);
+    const std::size_t checked_length = crc_offset + checksum_length;  // what the CRC vouches for
+    const std::size_t total = checked_length + (is_signed ? signature_length : 0);
 
     if (info == nullptr) {
       // Unknown id: judge plausibility by what follows the declared end.
@@ -88,7 +96,7 @@ bool Parser::extract(Frame& out) {
       continue;
     }
 
-    if (size_ < total) {
+    if (size_ < checked_length) {
       if (!end_of_stream_) return false;
       drop_front(1);  // truncated by the end of the stream
       continue;
@@ -98,13 +106,12 @@ bool Parser::extract(Frame& out) {
     crc.add(info->crc_extra);
     const auto received = static_cast<std::uint16_t>(buffer_[crc_offset] | (buffer_[crc_offset + 1] << 8));
     if (crc.value() != received) {
-      ++stats_.crc_errors;
-      drop_front(1);
+      reject_candidate(stats_.crc_errors);
       continue;
     }
     if (!v2) {
       ++stats_.v1_frames;
-      consume_front(total);
+      consume_front(checked_length);
       continue;
     }
 
@@ -117,7 +124,11 @@ bool Parser::extract(Frame& out) {
     out.payload_length = static_cast<std::uint8_t>(payload_length);
     out.payload.fill(0);  // zero-extension of a truncated payload
     std::copy_n(buffer_.begin() + static_cast<std::ptrdiff_t>(header_length), payload_length, out.payload.begin());
-    consume_front(total);
+    consume_front(checked_length);
+    // The signature is not verified, so it may as well be the next frame (a sender that sets the
+    // flag and sends none, or noise whose CRC matched by chance): it is searched like any byte,
+    // only not counted as dropped.
+    if (is_signed) unverified_bytes_ = std::max(unverified_bytes_, signature_length);
     ++stats_.frames_ok;
     if (is_signed) ++stats_.signed_frames;
     track_sequence(out);

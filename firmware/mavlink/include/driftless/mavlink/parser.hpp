@@ -2,8 +2,10 @@
 // Byte-wise MAVLink receiver. No heap, bounded work per byte: usable in the firmware loop.
 //
 // Accepts MAVLink 2 frames whose message id is in the table and whose length and CRC (seeded with
-// the message's CRC_EXTRA) check out; truncated payloads are zero-extended; signature bytes of
-// signed frames are skipped (not verified). MAVLink 1 frames are recognised and skipped.
+// the message's CRC_EXTRA) check out; truncated payloads are zero-extended. A frame is delivered
+// as soon as its CRC arrives: the 13 signature bytes of a signed frame are not verified, so they
+// are searched for frames like any other bytes (and not counted as dropped). MAVLink 1 frames are
+// recognised and skipped.
 //
 // Resynchronisation: the candidate frame is buffered, and when it turns out false (bad CRC, bad
 // length, unknown flags) the search restarts at the byte after its start byte, so a clean frame
@@ -27,7 +29,7 @@ namespace driftless::mav {
 struct ParserStats {
   std::uint64_t frames_ok = 0;            // MAVLink 2 frames delivered
   std::uint64_t crc_errors = 0;           // known id, checksum wrong
-  std::uint64_t length_errors = 0;        // known id, payload longer than the definition allows
+  std::uint64_t length_errors = 0;        // known id, payload longer than the definition allows, or empty
   std::uint64_t incompatible_frames = 0;  // incompat_flags bits we do not understand (must drop)
   std::uint64_t unknown_messages = 0;     // plausible frames whose message id is not in the table
   std::uint64_t v1_frames = 0;            // MAVLink 1 frames recognised and skipped
@@ -87,6 +89,7 @@ class Parser {
   void push_byte(std::uint8_t byte);
   bool extract(Frame& out);
   void drop_front(std::size_t count);
+  void reject_candidate(std::uint64_t& error_counter);
   void consume_front(std::size_t count);
   void track_sequence(const Frame& frame);
 
@@ -94,7 +97,7 @@ class Parser {
   // One maximum-size frame plus the byte after it (the boundary check of unknown frames).
   std::array<std::uint8_t, max_frame_length_v2 + 1> buffer_{};
   std::size_t size_ = 0;
-  std::size_t unverified_bytes_ = 0;  // bytes of a reported unknown frame still to be rescanned
+  std::size_t unverified_bytes_ = 0;  // bytes of a reported unknown frame or a signature still to be rescanned
   bool end_of_stream_ = false;
   Frame frame_{};
   ParserStats stats_{};
