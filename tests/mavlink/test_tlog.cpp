@@ -98,14 +98,67 @@ TEST(MavlinkTlog, TruncatedTimestampIsReported) {
   EXPECT_NE(reader.error().find("5 of 8 timestamp bytes"), std::string::npos) << reader.error();
 }
 
-TEST(MavlinkTlog, MisalignedRecordIsABadRecord) {
-  std::string log = write_log(2).log;
+std::size_t record_offset(const Written& w, std::size_t index) {
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < index; ++i) offset += tlog_timestamp_length + w.frames[i].size();
+  return offset;
+}
+
+// Reads every record; the stamps of the records read, in order.
+std::vector<std::uint64_t> read_stamps(TlogReader& reader, TlogReader::Status& final_status) {
+  std::vector<std::uint64_t> stamps;
+  TlogRecord record;
+  while ((final_status = reader.next(record)) == TlogReader::Status::record) {
+    EXPECT_TRUE(record.frame.has_value()) << "record at byte " << record.file_offset;
+    stamps.push_back(record.timestamp_us);
+  }
+  return stamps;
+}
+
+TEST(MavlinkTlog, RecordWithoutAStartByteIsSkippedAndTheNextKeepsItsStamp) {
+  const Written w = write_log(2);
+  std::string log = w.log;
   log[8] = 0x00;  // the first frame's start byte
   std::istringstream in(log, std::ios::binary);
   TlogReader reader(in);
-  TlogRecord record;
-  EXPECT_EQ(reader.next(record), TlogReader::Status::bad_record);
-  EXPECT_NE(reader.error().find("byte 0"), std::string::npos) << reader.error();
+  TlogReader::Status status{};
+  EXPECT_EQ(read_stamps(reader, status), std::vector<std::uint64_t>{w.stamps[1]});
+  EXPECT_EQ(status, TlogReader::Status::end_of_log) << reader.error();
+  EXPECT_EQ(reader.damaged_records(), 1U);
+  EXPECT_EQ(reader.bytes_skipped(), record_offset(w, 1));
+  EXPECT_EQ(reader.first_damage_offset(), 0U);
+}
+
+// A damaged length byte puts the record's end in the wrong place; before the fix, every record
+// after it lost its stamp.
+TEST(MavlinkTlog, DamagedLengthSkipsTheRecordAndLaterRecordsKeepTheirStamps) {
+  const Written w = write_log(12);
+  std::string log = w.log;
+  const std::size_t damaged = 4;
+  log[record_offset(w, damaged) + 8 + 1] = static_cast<char>(log[record_offset(w, damaged) + 8 + 1] + 40);
+  std::istringstream in(log, std::ios::binary);
+  TlogReader reader(in);
+  TlogReader::Status status{};
+  std::vector<std::uint64_t> expected = w.stamps;
+  expected.erase(expected.begin() + damaged);
+  EXPECT_EQ(read_stamps(reader, status), expected);
+  EXPECT_EQ(status, TlogReader::Status::end_of_log) << reader.error();
+  EXPECT_EQ(reader.damaged_records(), 1U);
+  EXPECT_EQ(reader.bytes_skipped(), tlog_timestamp_length + w.frames[damaged].size());
+  EXPECT_EQ(reader.first_damage_offset(), record_offset(w, damaged));
+  EXPECT_EQ(reader.frame_stats().crc_errors, 0U);  // the skipped bytes are not frames that arrived
+}
+
+TEST(MavlinkTlog, DamageWithNoIntactRecordAfterItIsABadRecord) {
+  const Written w = write_log(3);
+  std::string log = w.log;
+  log[record_offset(w, 2) + 8] = 0x00;
+  std::istringstream in(log, std::ios::binary);
+  TlogReader reader(in);
+  TlogReader::Status status{};
+  EXPECT_EQ(read_stamps(reader, status).size(), 2U);
+  EXPECT_EQ(status, TlogReader::Status::bad_record);
+  EXPECT_NE(reader.error().find("byte " + std::to_string(record_offset(w, 2))), std::string::npos) << reader.error();
 }
 
 TEST(MavlinkTlog, CorruptFrameIsARecordWithoutADecodedFrame) {

@@ -162,7 +162,8 @@ TEST(ToolsRecv, TruncatedTlogGivesEveryCompleteRecordAndSaysWhere) {
   EXPECT_TRUE(read_text(dir / "copy.tlog") == expected);
 }
 
-TEST(ToolsRecv, TlogDamagedInTheMiddleIsReadOnAsAByteStream) {
+// Before the fix every record after the damaged one was re-stamped with the wall clock.
+TEST(ToolsRecv, TlogDamagedInTheMiddleSkipsTheRecordAndLaterRecordsKeepTheirStamps) {
   const fs::path dir = scratch_dir();
   const SyntheticStream s = make_stream(400, 4);
   std::vector<std::size_t> offsets;
@@ -171,12 +172,19 @@ TEST(ToolsRecv, TlogDamagedInTheMiddleIsReadOnAsAByteStream) {
   bytes[offsets[damaged] + 8 + 1] = static_cast<std::uint8_t>(bytes[offsets[damaged] + 8 + 1] + 40);  // its length byte
   write_bytes(dir / "damaged.tlog", bytes);
 
-  ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "damaged.tlog") + " --out " + quoted(dir / "run"), dir), 0)
+  ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "damaged.tlog") + " --out " + quoted(dir / "run") + " --tlog " +
+                         quoted(dir / "copy.tlog"), dir), 0)
       << read_text(dir / "stderr.txt");
   Kept kept = all_kept(s, true);
   mark(kept, s.frames[damaged], false);
   expect_rows_are_kept_messages(dir / "run", s, kept);
-  EXPECT_NE(read_text(dir / "stderr.txt").find("raw byte stream"), std::string::npos) << read_text(dir / "stderr.txt");
+  const std::string warnings = read_text(dir / "stderr.txt");
+  EXPECT_NE(warnings.find("1 damaged record"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("byte " + std::to_string(offsets[damaged])), std::string::npos) << warnings;
+  // The copy is the original without the damaged record, stamps included.
+  std::string expected(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(offsets[damaged]));
+  expected.append(bytes.begin() + static_cast<std::ptrdiff_t>(offsets[damaged + 1]), bytes.end());
+  EXPECT_TRUE(read_text(dir / "copy.tlog") == expected);
 }
 
 TEST(ToolsRecv, MissingSourceIsAnErrorNamingIt) {

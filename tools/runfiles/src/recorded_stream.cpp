@@ -104,6 +104,12 @@ RecordingRead read_recording(const std::filesystem::path& path, const FrameCallb
     resume_offset = record.file_offset + mav::tlog_timestamp_length + record.frame_bytes.size();
   }
   result.stats = reader.frame_stats();
+  if (reader.damaged_records() > 0) {
+    result.warnings.push_back(path.string() + ": " + std::to_string(reader.damaged_records()) +
+                              " damaged record(s) skipped (" + std::to_string(reader.bytes_skipped()) +
+                              " bytes, the first at byte " + std::to_string(reader.first_damage_offset().value_or(0)) +
+                              "); the records after them kept their timestamps");
+  }
   if (status == mav::TlogReader::Status::truncated_record) {
     result.warnings.push_back(path.string() + ": " + reader.error() + " (every complete record before it was read)");
   } else if (status == mav::TlogReader::Status::bad_record) {

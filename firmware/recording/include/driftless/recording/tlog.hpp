@@ -43,29 +43,53 @@ class TlogReader {
     record,            // a complete record was read
     end_of_log,        // clean end: the last record was complete
     truncated_record,  // the log ends inside a record (e.g. the writer was killed); see error()
-    bad_record,        // bytes after a timestamp are not a MAVLink frame start; see error()
+    bad_record,        // damaged bytes and no intact record after them up to the end; see error()
   };
 
   explicit TlogReader(std::istream& in, std::span<const MessageInfo> messages = dialect_messages)
-      : in_(in), parser_(messages) {}
+      : in_(in), messages_(messages), parser_(messages) {}
 
-  // Reads the next record. After truncated_record or bad_record the reader stays at that status.
+  // Reads the next record. A damaged stretch (a record whose frame fails its CRC and is not
+  // followed by a record boundary, bytes where a frame start should be) is skipped up to the next
+  // intact record, which keeps its own timestamp; damaged_records() counts the stretches. After
+  // truncated_record or bad_record the reader stays at that status.
   Status next(TlogRecord& record);
 
   // Human-readable reason for truncated_record or bad_record, naming the byte offset.
   [[nodiscard]] const std::string& error() const { return error_; }
   // Parser counters over all frames read (CRC errors, unknown ids, sequence gaps, ...).
   [[nodiscard]] const ParserStats& frame_stats() const { return parser_.stats(); }
+  [[nodiscard]] std::uint64_t damaged_records() const { return damaged_records_; }
+  [[nodiscard]] std::uint64_t bytes_skipped() const { return bytes_skipped_; }
+  [[nodiscard]] std::optional<std::uint64_t> first_damage_offset() const { return first_damage_offset_; }
 
  private:
+  enum class Shape : std::uint8_t { cut_off, no_frame_start, complete };
+  // The bytes from `at` (relative to the read position) seen as a record.
+  struct Candidate {
+    Shape shape = Shape::cut_off;  // cut_off: the log ends before the record does
+    std::size_t length = 0;        // stamp + frame, when complete
+    bool verified = false;         // a frame of the dialect whose CRC checks out
+  };
   Status fail(Status status, std::string message);
-  std::size_t read_up_to(std::uint8_t* dest, std::size_t count);
+  // Makes up to `count` bytes from the read position available; returns how many there are.
+  std::size_t available(std::size_t count);
+  void skip(std::size_t count);
+  Candidate candidate_at(std::size_t at);
+  bool record_boundary_at(std::size_t at);
+  std::string cut_off_message(std::uint64_t record_offset);
 
   std::istream& in_;
+  std::span<const MessageInfo> messages_;
   Parser parser_;
-  std::uint64_t offset_ = 0;
+  std::vector<std::uint8_t> window_;  // bytes read from the file and not yet consumed, from start_
+  std::size_t start_ = 0;
+  std::uint64_t offset_ = 0;          // file offset of window_[start_]
   std::optional<Status> terminal_;
   std::string error_;
+  std::uint64_t damaged_records_ = 0;
+  std::uint64_t bytes_skipped_ = 0;
+  std::optional<std::uint64_t> first_damage_offset_;
 };
 
 }  // namespace driftless::mav

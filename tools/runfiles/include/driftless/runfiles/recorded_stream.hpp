@@ -1,8 +1,9 @@
 #pragma once
 // Reading a recorded MAVLink stream from a file: a .tlog (8-byte timestamp + frame per record) or
-// a raw byte capture (what `cat /dev/ttyUSB0 > capture.bin` gives). A tlog damaged in the middle
-// is not abandoned: from the last good record on, the rest is searched as a raw byte stream, so
-// every intact frame after the damage is still delivered.
+// a raw byte capture (what `cat /dev/ttyUSB0 > capture.bin` gives). A damaged record in a tlog is
+// skipped and counted, and the records after it keep their timestamps; only when no intact record
+// follows the damage is the rest searched as a raw byte stream (timestamps lost), so every intact
+// frame after it is still delivered.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
