@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <system_error>
 #include <unordered_set>
 
@@ -31,8 +32,17 @@ CsvReader::CsvReader(const std::filesystem::path& path, ReaderOptions options)
     : file_name_(path.string()), options_(options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(0, "is a directory, not a CSV file");
-  stream_.open(path, std::ios::binary);
-  if (!stream_) fail(0, "cannot open file for reading");
+  stream_ = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*stream_) fail(0, "cannot open file for reading");
+  read_header();
+}
+
+CsvReader::CsvReader(const CsvText& table, ReaderOptions options)
+    : file_name_(table.name), options_(options), stream_(std::make_unique<std::istringstream>(table.text)) {
+  read_header();
+}
+
+void CsvReader::read_header() {
   if (!read_line()) fail(0, "file is empty: a header row naming the columns is required");
   if (line_.starts_with("\xEF\xBB\xBF")) line_.erase(0, 3);  // spreadsheets save a UTF-8 BOM
   split_current_line();
@@ -63,8 +73,8 @@ std::size_t CsvReader::require_column(std::string_view name) const {
 }
 
 bool CsvReader::read_line() {
-  if (!std::getline(stream_, line_)) {
-    if (stream_.bad()) fail(0, "read error");
+  if (!std::getline(*stream_, line_)) {
+    if (stream_->bad()) fail(0, "read error");
     return false;
   }
   ++line_number_;
@@ -173,9 +183,10 @@ const std::vector<double>& NumericColumns::column(std::string_view name) const {
   throw CsvError("", 0, 0, std::string(name), "column was not read");
 }
 
-NumericColumns read_numeric_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
-                                    ReaderOptions options) {
-  CsvReader reader(path, options);
+namespace {
+
+// `expected_rows` only reserves memory, so a long recording is not copied on every doubling.
+NumericColumns read_all_rows(CsvReader& reader, const std::vector<std::string>& names, std::size_t expected_rows) {
   std::vector<std::size_t> indices;
   indices.reserve(names.size());
   for (const auto& name : names) indices.push_back(reader.require_column(name));
@@ -185,13 +196,7 @@ NumericColumns read_numeric_columns(const std::filesystem::path& path, const std
   // inside libstdc++ when a vector<string> is copy-assigned into an empty one.
   table.names = std::vector<std::string>(names);
   table.values.resize(names.size());
-  // Reserve from the file size so a long recording is not copied on every doubling.
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(path, ec);
-  if (!ec && !reader.header().empty()) {
-    const std::size_t guess = static_cast<std::size_t>(bytes / (8 * reader.header().size() + 1));
-    for (auto& column : table.values) column.reserve(guess);
-  }
+  for (auto& column : table.values) column.reserve(expected_rows);
   while (reader.next_row()) {
     for (std::size_t c = 0; c < indices.size(); ++c) table.values[c].push_back(reader.number(indices[c]));
   }
@@ -199,6 +204,26 @@ NumericColumns read_numeric_columns(const std::filesystem::path& path, const std
     throw CsvError(reader.file_name(), reader.line_number(), 0, "", "header but no data rows");
   }
   return table;
+}
+
+std::size_t expected_rows(std::uintmax_t bytes, const CsvReader& reader) {
+  if (reader.header().empty()) return 0;
+  return static_cast<std::size_t>(bytes / (8 * reader.header().size() + 1));
+}
+
+}  // namespace
+
+NumericColumns read_numeric_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
+                                    ReaderOptions options) {
+  CsvReader reader(path, options);
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  return read_all_rows(reader, names, ec ? 0 : expected_rows(bytes, reader));
+}
+
+NumericColumns read_numeric_columns(const CsvText& table, const std::vector<std::string>& names, ReaderOptions options) {
+  CsvReader reader(table, options);
+  return read_all_rows(reader, names, expected_rows(table.text.size(), reader));
 }
 
 }  // namespace driftless::csv

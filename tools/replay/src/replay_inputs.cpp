@@ -48,8 +48,12 @@ InputReport read_recording_samples(const std::filesystem::path& path, const Samp
 }
 
 InputReport read_csv_samples(const std::filesystem::path& path, bool skip_bad_rows, const SampleCallback& on_sample) {
-  InputReport report;
   run::RawReader reader(path, run::ReadOptions{.skip_bad_rows = skip_bad_rows});
+  return read_csv_samples(reader, on_sample);
+}
+
+InputReport read_csv_samples(run::RawReader& reader, const SampleCallback& on_sample) {
+  InputReport report;
   run::RawRow row;
   while (reader.next(row)) {
     ++report.samples;

@@ -32,5 +32,7 @@ struct InputReport {
 // Throws csv::CsvError (csv input, naming file, line and column) or std::runtime_error.
 InputReport read_recording_samples(const std::filesystem::path& path, const SampleCallback& on_sample);
 InputReport read_csv_samples(const std::filesystem::path& path, bool skip_bad_rows, const SampleCallback& on_sample);
+// The same on a reader already open (on a file, or on a table in memory).
+InputReport read_csv_samples(run::RawReader& reader, const SampleCallback& on_sample);
 
 }  // namespace driftless::replay

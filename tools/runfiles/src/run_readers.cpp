@@ -13,15 +13,27 @@ Vec3 take3(const std::vector<double>& v, std::size_t& k) {
 
 std::string describe(const csv::CsvError& e) { return e.what(); }
 
+
+csv::ReaderOptions csv_options(const ReadOptions& options) {
+  return csv::ReaderOptions{',', options.allow_nan ? csv::NonFinitePolicy::keep_as_nan : csv::NonFinitePolicy::reject};
+}
+
 }  // namespace
 
 NumericRowReader::NumericRowReader(const std::filesystem::path& path, const std::vector<std::string>& columns,
                                    ReadOptions options)
-    : csv_(path, csv::ReaderOptions{',', options.allow_nan ? csv::NonFinitePolicy::keep_as_nan : csv::NonFinitePolicy::reject}),
-      names_(columns),
-      options_(options) {
-  index_.reserve(columns.size());
-  for (const auto& name : columns) index_.push_back(csv_.require_column(name));
+    : csv_(path, csv_options(options)), names_(columns), options_(options) {
+  find_columns();
+}
+
+NumericRowReader::NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options)
+    : csv_(table, csv_options(options)), names_(columns), options_(options) {
+  find_columns();
+}
+
+void NumericRowReader::find_columns() {
+  index_.reserve(names_.size());
+  for (const auto& name : names_) index_.push_back(csv_.require_column(name));
 }
 
 bool NumericRowReader::next(std::vector<double>& values) {
@@ -50,8 +62,11 @@ long long NumericRowReader::whole_number(std::size_t k, long long max) const {
   return static_cast<long long>(value);
 }
 
+// A sensor that delivered nothing for a sample has "nan" in its fields, so raw.csv always allows it.
 RawReader::RawReader(const std::filesystem::path& path, ReadOptions options)
     : reader_(path, raw_columns(), ReadOptions{options.skip_bad_rows, true}) {}
+RawReader::RawReader(const csv::CsvText& table, ReadOptions options)
+    : reader_(table, raw_columns(), ReadOptions{options.skip_bad_rows, true}) {}
 
 bool RawReader::next(RawRow& row) {
   if (!reader_.next(values_)) return false;

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,11 +28,19 @@ struct ReaderOptions {
   NonFinitePolicy non_finite = NonFinitePolicy::reject;
 };
 
+// A table held in memory (a test, a fuzzer): read exactly as a file with the same bytes.
+struct CsvText {
+  std::string text;
+  std::string name;  // what errors call it, in place of a file name
+};
+
 class CsvReader {
  public:
   // Opens `path` and reads the header row. Throws CsvError when the file cannot be opened, is
   // empty, or its header has an empty or duplicated column name.
   explicit CsvReader(const std::filesystem::path& path, ReaderOptions options = {});
+  // The same on a table in memory (nothing to open; an empty text is an empty file).
+  explicit CsvReader(const CsvText& table, ReaderOptions options = {});
 
   const std::vector<std::string>& header() const { return header_; }
   const std::string& file_name() const { return file_name_; }
@@ -52,13 +62,14 @@ class CsvReader {
   double number(std::size_t column) const;
 
  private:
+  void read_header();
   bool read_line();
   void split_current_line();
   [[noreturn]] void fail(std::size_t field, std::string_view reason) const;
 
   std::string file_name_;
   ReaderOptions options_;
-  std::ifstream stream_;
+  std::unique_ptr<std::istream> stream_;
   std::vector<std::string> header_;
   std::string line_;
   std::string unquoted_;  // storage for fields that needed quote removal
@@ -79,5 +90,6 @@ struct NumericColumns {
 // column, a bad cell, a ragged row, or a file with a header but no data rows.
 NumericColumns read_numeric_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
                                     ReaderOptions options = {});
+NumericColumns read_numeric_columns(const CsvText& table, const std::vector<std::string>& names, ReaderOptions options = {});
 
 }  // namespace driftless::csv

@@ -31,6 +31,7 @@ struct SkippedRows {
 class NumericRowReader {
  public:
   NumericRowReader(const std::filesystem::path& path, const std::vector<std::string>& columns, ReadOptions options = {});
+  NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options = {});
 
   // Next good row's values, in the order of `columns`; false at end of file.
   bool next(std::vector<double>& values);
@@ -42,6 +43,8 @@ class NumericRowReader {
   [[nodiscard]] long long whole_number(std::size_t k, long long max) const;
 
  private:
+  void find_columns();
+
   csv::CsvReader csv_;
   std::vector<std::string> names_;
   std::vector<std::size_t> index_;
@@ -52,6 +55,7 @@ class NumericRowReader {
 class RawReader {
  public:
   explicit RawReader(const std::filesystem::path& path, ReadOptions options = {});
+  explicit RawReader(const csv::CsvText& table, ReadOptions options = {});
   bool next(RawRow& row);
   [[nodiscard]] std::size_t line_number() const { return reader_.line_number(); }
   [[nodiscard]] const SkippedRows& skipped() const { return reader_.skipped(); }
