@@ -161,6 +161,27 @@ TEST(MavlinkTlog, DamageWithNoIntactRecordAfterItIsABadRecord) {
   EXPECT_NE(reader.error().find("byte " + std::to_string(record_offset(w, 2))), std::string::npos) << reader.error();
 }
 
+// Found by fuzz_tlog_reader: a record whose own frame failed its CRC came back with a frame the
+// parser found inside it.
+TEST(MavlinkTlog, FrameInsideADamagedFrameIsNotTheRecordsFrame) {
+  Written w = write_log(3);  // heartbeat, raw sample, raw sample
+  std::string log = w.log;
+  Encoder other(9, 9);
+  const auto inner = test::encode_frame(other, msg::Heartbeat{});
+  const std::size_t payload_at = record_offset(w, 1) + tlog_timestamp_length + header_length_v2;
+  std::copy(inner.begin(), inner.end(), log.begin() + static_cast<std::ptrdiff_t>(payload_at + 4));
+  std::istringstream in(log, std::ios::binary);
+  TlogReader reader(in);
+  TlogRecord record;
+  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  EXPECT_EQ(record.timestamp_us, w.stamps[1]);
+  EXPECT_FALSE(record.frame.has_value());
+  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  EXPECT_TRUE(record.frame.has_value());
+  EXPECT_EQ(reader.damaged_records(), 0U);
+}
+
 TEST(MavlinkTlog, CorruptFrameIsARecordWithoutADecodedFrame) {
   std::string log = write_log(2).log;
   log[8 + 12] = static_cast<char>(log[8 + 12] ^ 0x10);  // payload byte of the first frame

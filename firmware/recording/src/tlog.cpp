@@ -162,8 +162,14 @@ TlogReader::Status TlogReader::next(TlogRecord& record) {
   for (std::size_t i = 0; i < tlog_timestamp_length; ++i) record.timestamp_us = (record.timestamp_us << 8) | bytes[i];
   record.frame_bytes.assign(bytes + tlog_timestamp_length, bytes + here.length);
   skip(here.length);
-  parser_.feed(record.frame_bytes, [&record](const Frame& frame) { record.frame = frame; });
-  parser_.finish([&record](const Frame& frame) { record.frame = frame; });
+  // The record's frame is the one at its start; the parser may also find frames inside a frame
+  // that failed its CRC (or inside a signature), which are no part of this record.
+  const bool keep_frame = here.verified;
+  const auto take_first = [&record, keep_frame](const Frame& frame) {
+    if (keep_frame && !record.frame) record.frame = frame;
+  };
+  parser_.feed(record.frame_bytes, take_first);
+  parser_.finish(take_first);
   return Status::record;
 }
 
