@@ -15,6 +15,8 @@ include(DriftlessCompileOptions)
 
 option(DRIFTLESS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRIFTLESS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DRIFTLESS_BUILD_FUZZERS
+       "Build the libFuzzer harnesses of tests/fuzz (clang only: the fuzz preset, run by cmake/fuzz.sh)" OFF)
 option(DRIFTLESS_WITH_HARDWARE
        "Build the hardware backends (i2c-dev, libgpiod, sysfs PWM, MCP2221A over hidapi); OFF builds the simulated unit and the tools without libgpiod and hidapi"
        ON)
@@ -39,6 +41,9 @@ add_subdirectory(tools)
 if(DRIFTLESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DRIFTLESS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(Packaging)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One-line set-up for a fresh Debian 12 machine:
 #   bash cmake/setup.sh run    installs what is missing, builds, runs the main job
-#   bash cmake/setup.sh test   installs what is missing, builds, runs the whole test suite
+#   bash cmake/setup.sh test   installs what is missing, builds, runs the whole test suite, then
+#                              the fuzz harnesses for a bounded time (cmake/fuzz.sh)
 # (Board builds for arm64/armhf: cmake/cross-build.sh, see docs/hardware.md.)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -15,7 +16,8 @@ install_missing cmake/debian-packages.txt
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 if [[ "$mode" == test ]]; then
-  exec ctest --preset release
+  ctest --preset release  # set -e: the fuzzers run only when every test passed
+  exec bash cmake/fuzz.sh
 else
   exec bash cmake/main-job.sh build
 fi
