@@ -40,7 +40,11 @@ class TableReader {
   TableReader(const TableReader&) = delete;
   TableReader& operator=(const TableReader&) = delete;
 
-  std::string field(std::string_view key) const { return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key); }
+  // An empty key is valid TOML (`"" = 1`); it is named as the file spells it, so no issue names no field.
+  std::string field(std::string_view key) const {
+    const std::string name = key.empty() ? std::string("\"\"") : std::string(key);
+    return prefix_.empty() ? name : prefix_ + "." + name;
+  }
   bool has(std::string_view key) const { return table_.contains(key); }
 
   void number(std::string_view key, double& out) {

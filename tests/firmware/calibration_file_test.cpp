@@ -60,6 +60,15 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
+// Found by fuzz_calibration_toml: an empty key ('' = ...) was reported with an empty field name.
+TEST(CalibrationFile, AnEmptyKeyIsNamedAsTheFileSpellsIt) {
+  const CalibrationLoad load = load_calibration_text("''='='\n[sensor1]\n\"\" = 1\n", "empty.toml");
+  ASSERT_FALSE(load.file.has_value());
+  for (const auto& issue : load.issues) EXPECT_FALSE(issue.field.empty()) << format_issue(issue);
+  EXPECT_TRUE(names(load, "\"\"")) << (load.issues.empty() ? "" : format_issue(load.issues.front()));
+  EXPECT_TRUE(names(load, "sensor1.\"\""));
+}
+
 TEST(CalibrationFile, WrittenFileReadsBackBitForBit) {
   const CalibrationFile original = example();
   const CalibrationLoad load = load_calibration_text(format_calibration_file(original), "cal.toml");
