@@ -2,8 +2,8 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace driftless::est {
@@ -13,12 +13,12 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::string indexed(const std::string& field, std::size_t i) { return field + std::to_string(i + 1); }
 
-// "34.9066 rad/s/√Hz (the largest full-scale range)"; the estimator has no fmt, and its
-// six significant digits are what a person reads.
+// "34.9066 rad/s/√Hz (the part's largest full-scale range)": six significant digits are what a
+// person reads (std::to_string would print 34.906585).
 std::string fmt_bound(double value, const char* unit, const char* per) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return std::string(text) + " " + unit + per + " (the part's largest full-scale range)";
+  const auto end = std::to_chars(text, text + sizeof text, value, std::chars_format::general, 6).ptr;
+  return std::string(text, end) + " " + unit + per + " (the part's largest full-scale range)";
 }
 
 // The filter squares these and multiplies them by the sample rate, in float on a microcontroller.

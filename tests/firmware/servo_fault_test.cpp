@@ -1,8 +1,9 @@
 // A servo that stalls and then catches up, or that stops short of its command, is found by the
 // estimator's servo watch and its sensor left out: the catch-up swing is not output as a body
-// rotation, and the misplaced sensor's gravity does not become a bias estimate.
+// rotation, and the misplaced sensor's gravity neither reaches the output nor a bias estimate.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -19,7 +20,7 @@ struct FaultRun {
   int flagged = 0;
   int late_samples_without_faulty_sensor = 0;  // in the last 10 s, of those not flagged degraded
   int late_samples = 0;
-  Eigen::Vector3d healthy_accel_bias_mps2 = Eigen::Vector3d::Zero();  // the other sensor's estimate at the end
+  std::array<Eigen::Vector3d, 2> accel_bias_mps2{};  // both sensors' estimates at the end
   std::uint32_t uncommanded = 0;
   std::uint32_t misplaced = 0;
 };
@@ -50,7 +51,7 @@ FaultRun run_with(const sim::Fault& fault, double seconds, bool inject = true) {
     }
   }
   r.late_accel_error_mps2 /= r.late_samples;
-  r.healthy_accel_bias_mps2 = run.loop->estimator().accel_filter().bias(1 - fault.target);
+  for (int i = 0; i < 2; ++i) r.accel_bias_mps2[static_cast<std::size_t>(i)] = run.loop->estimator().accel_filter().bias(i);
   r.uncommanded = run.loop->estimator().servo_watch().uncommanded_motions(fault.target);
   r.misplaced = run.loop->estimator().servo_watch().misplacements(fault.target);
   return r;
@@ -79,9 +80,10 @@ TEST(FirmwareServoFault, AStallAndItsCatchUpAreFlaggedAndNotOutputAsRotation) {
 }
 
 // Servo 2 turns about the level unit's x axis, so a landing 10° short tilts its sensor's gravity
-// by 1.7 m/s²; unwatched, that became a 180 mg bias estimate. Servo 1 turns about the vertical,
-// where gravity cannot show its landing (nor does its error reach the accelerometer output).
-TEST(FirmwareServoFault, AServoThatStopsShortIsHeldOutAndLeavesTheBiasesAlone) {
+// by 1.7 m/s²; unwatched, half of that went into the output (its mean over the last 10 s was off by
+// 0.195 m/s² against the same run without the fault). Servo 1 turns about the vertical, where
+// gravity cannot show its landing (nor does its error reach the accelerometer output).
+TEST(FirmwareServoFault, AServoThatStopsShortIsFoundAndHeldOutOfTheOutput) {
   sim::Fault short_stop;
   short_stop.kind = sim::FaultKind::servo_stop_short;
   short_stop.target = 1;
@@ -96,8 +98,10 @@ TEST(FirmwareServoFault, AServoThatStopsShortIsHeldOutAndLeavesTheBiasesAlone) {
   EXPECT_GT(r.flagged, 0);
   EXPECT_LT((r.late_accel_error_mps2 - clean.late_accel_error_mps2).norm(), 0.05)  // 5 mg
       << r.late_accel_error_mps2.transpose() << " against " << clean.late_accel_error_mps2.transpose();
-  EXPECT_LT((r.healthy_accel_bias_mps2 - clean.healthy_accel_bias_mps2).norm(), 0.05)
-      << r.healthy_accel_bias_mps2.transpose() << " against " << clean.healthy_accel_bias_mps2.transpose();
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_LT((r.accel_bias_mps2[i] - clean.accel_bias_mps2[i]).norm(), 0.05)
+        << "sensor " << i + 1 << ": " << r.accel_bias_mps2[i].transpose() << " against " << clean.accel_bias_mps2[i].transpose();
+  }
   // Held out of every sample not flagged degraded.
   EXPECT_EQ(r.late_samples_without_faulty_sensor, r.late_samples);
 }
