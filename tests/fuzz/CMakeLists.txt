@@ -27,7 +27,7 @@ driftless_add_fuzzer(fuzz_config_toml LIBS driftless::unit_config)
 driftless_add_fuzzer(fuzz_calibration_toml LIBS driftless::unit_config)
 driftless_add_fuzzer(fuzz_replay_csv
   SOURCES ${PROJECT_SOURCE_DIR}/tools/replay/src/replay_inputs.cpp
-  LIBS driftless::runfiles)
+  LIBS driftless::runfiles fmt::fmt)
 target_include_directories(fuzz_replay_csv PRIVATE ${PROJECT_SOURCE_DIR}/tools/replay/src)
 driftless_add_fuzzer(fuzz_allan_csv LIBS driftless::allan)
 
