@@ -175,12 +175,14 @@ void Superloop::read_sensors() {
     if (r.fault == drv::Mpu6050Fault::fifo_overflow || r.fault == drv::Mpu6050Fault::fifo_misaligned) sample_clock_[i].reset();
     for (std::size_t k = 0; k < r.samples; ++k) {
       drv::ImuSample sample = read_buffer_[k];
+      // Stamped even when withheld: the chip did take a sample in that period, so the even
+      // spacing runs on through a freeze instead of falling a period behind per repeat.
+      sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
       // A frozen chip's repeat is no measurement: it must not reach the estimator as fresh.
       if (sample.repeats_previous) {
         ++counters_.repeated_samples_withheld;
         continue;
       }
-      sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
       pairer_.push(static_cast<int>(i), sample);
     }
     const drv::Mpu6050State state = imu.state();
