@@ -157,8 +157,10 @@ TEST(ToolsRunfiles, ARawRowMustBeFiniteInOrderAndEachSensorWholeOrMissing) {
   row.accel_mps2[1][2] = -inf;
   EXPECT_EQ(column_of(row, std::nullopt), "a2_z");
   row = good_raw_row(1.0);
-  row.temp_c[1] = nan;
+  row.temp_c[1] = inf;
   EXPECT_EQ(column_of(row, std::nullopt), "temp2");
+  row.temp_c[1] = nan;  // no temperature reading with this sample (imu.fifo_temperature off)
+  EXPECT_EQ(column_of(row, std::nullopt), "");
 
   // Sensor 2 wholly missing (the unit ran on sensor 1 alone) is a good row; both missing is not.
   row = good_raw_row(1.0);

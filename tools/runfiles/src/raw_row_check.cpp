@@ -28,6 +28,8 @@ struct SensorCheck {
   std::size_t column = 0;  // the first field that breaks it
 };
 
+// The temperature may be nan beside a reading: the chip gave none for that sample (e.g. with
+// imu.fifo_temperature off), and the filters keep their last temperature offset.
 SensorCheck check_sensor(const RawRow& row, std::size_t sensor) {
   std::size_t nan_fields = 0;
   std::optional<std::size_t> first_nan;
@@ -44,10 +46,10 @@ SensorCheck check_sensor(const RawRow& row, std::size_t sensor) {
     look(row.gyro_radps[sensor][axis], gyro_column(sensor, axis));
     look(row.accel_mps2[sensor][axis], accel_column(sensor, axis));
   }
-  look(row.temp_c[sensor], temp_column(sensor));
+  if (std::isinf(row.temp_c[sensor])) return {SensorState::broken, temp_column(sensor)};
   if (first_infinite) return {SensorState::broken, *first_infinite};
   if (nan_fields == 0) return {SensorState::whole, 0};
-  if (nan_fields == 7) return {SensorState::missing, 0};
+  if (nan_fields == 6) return {SensorState::missing, 0};
   return {SensorState::broken, *first_nan};
 }
 
