@@ -15,7 +15,8 @@ target_include_directories(driftless_hardware_board PUBLIC ${CMAKE_CURRENT_SOURC
 driftless_target_options(driftless_hardware_board)
 
 add_executable(driftless
-  main.cpp command_line.cpp setup_steps.cpp unit.cpp run_steps.cpp run_summary.cpp tlog_recorder.cpp paced_stream.cpp)
+  main.cpp command_line.cpp setup_steps.cpp unit.cpp run_steps.cpp run_summary.cpp tlog_recorder.cpp paced_stream.cpp
+  fault_option.cpp)
 target_link_libraries(driftless PRIVATE
   driftless::firmware_core driftless::sim_board driftless::recording driftless::hardware_board driftless::hal_posix
   driftless::cli CLI11::CLI11 fmt::fmt)

@@ -3,6 +3,7 @@
 #include "driftless/cli/cli.hpp"
 #include "driftless/cli/number_checks.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
+#include "fault_option.hpp"
 
 namespace driftless::app {
 
@@ -12,6 +13,7 @@ void describe_command_line(CLI::App& cli, Options& o) {
       "  driftless --scenario lab --duration 600 --uncalibrated --record run.tlog --truth truth.csv\n"
       "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog   # then driftless-calibrate cal.tlog\n"
       "  driftless --scenario lab --calibration calibration.toml\n"
+      "  driftless --scenario lab --uncalibrated --duration 60 --fault servo_stall@20:10:2 --fault stuck_data@30\n"
       "  driftless --serial pty          # then: driftless-recv /dev/pts/N --out run/\n"
       "  driftless --hal linux --config /etc/driftless/driftless.toml --serial /dev/ttyS0");
   cli.add_option("--hal", o.hal, "sim (default), linux (i2c-dev, libgpiod, sysfs PWM) or mcp2221 (USB bridge)")
@@ -32,6 +34,15 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_option("--calibration", o.calibration_path, "calibration file from driftless-calibrate (overrides [calibration] file)");
   cli.add_flag("--uncalibrated", o.uncalibrated, "run without a calibration on purpose (nominal scale, g-sensitivity, end points)");
   cli.add_flag("--quiet", o.quiet, "no progress line");
+  cli.add_option("--fault", o.faults,
+                 "simulated unit only, repeatable: inject KIND@T[:D[:TARGET]] at T s for D s into sensor/servo TARGET "
+                 "(1 or 2, default 1); KIND: " + fault_kind_names())
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check([](const std::string& spec) {
+        std::string error;
+        return parse_fault(spec, error) ? std::string{} : error;
+      });
 }
 
 }  // namespace driftless::app

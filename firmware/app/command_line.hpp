@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace driftless::app {
 
@@ -23,6 +24,7 @@ struct Options {
   std::string calibration_path;
   bool uncalibrated = false;
   bool quiet = false;
+  std::vector<std::string> faults;  // --fault KIND@T[:D[:TARGET]], simulated unit only
 
   bool simulated() const { return hal == "sim"; }
 };

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "driftless/cli/cli.hpp"
+#include "fault_option.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/firmware/link_report.hpp"
 #include "driftless/firmware/stream_publisher.hpp"
@@ -36,6 +37,7 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
   if (!o.simulated()) {
     if (!o.truth_path.empty()) throw cli::Stop{cli::kBadCommandLine, "--truth exists only for the simulated unit (--hal sim)"};
     if (o.unit_seed) throw cli::Stop{cli::kBadCommandLine, "--unit-seed exists only for the simulated unit (--hal sim)"};
+    if (!o.faults.empty()) throw cli::Stop{cli::kBadCommandLine, "--fault exists only for the simulated unit (--hal sim)"};
     return std::nullopt;
   }
   const auto preset = sim::preset_by_name(o.preset);
@@ -47,6 +49,12 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
                     "unknown --scenario '" + o.scenario + "'; choose one of " + cli::join(sim::scenario_names())};
   if (o.duration_s < 0.0) o.duration_s = scenario->default_duration_s;
   scenario->unit.unit_seed = o.unit_seed;
+  for (const std::string& spec : o.faults) {
+    std::string error;
+    const std::optional<sim::Fault> fault = parse_fault(spec, error);
+    if (!fault) throw cli::Stop{cli::kBadCommandLine, "--fault " + error};  // the option's check refuses it first
+    scenario->unit.faults.push_back(*fault);
+  }
   return scenario;
 }
 

@@ -25,6 +25,16 @@ std::optional<UnitPreset> preset_by_name(std::string_view name) {
   return std::nullopt;
 }
 
+Fault shock_fault(hal::TimeNs at, int sensor) {
+  Fault shock;
+  shock.at = at;
+  shock.kind = FaultKind::bias_step;
+  shock.target = sensor;
+  shock.gyro_step_radps = Eigen::Vector3d(0.05, -0.03, 0.04) * kDegToRad;
+  shock.accel_step_mps2 = Eigen::Vector3d(2.0, -1.5, 1.0) * 1e-3 * kGravity;
+  return shock;
+}
+
 std::optional<Scenario> make_scenario(std::string_view name, UnitPreset preset) {
   Scenario s;
   s.name = std::string(name);
@@ -43,13 +53,7 @@ std::optional<Scenario> make_scenario(std::string_view name, UnitPreset preset) 
     s.default_duration_s = 1800.0;
   } else if (name == "shock") {
     s.description = "stationary; at 10 min sensor 1's biases step (a shock): +180 °/h gyro, +2 mg accel";
-    Fault shock;
-    shock.at = 600 * hal::kNsPerSecond;
-    shock.kind = FaultKind::bias_step;
-    shock.target = 0;
-    shock.gyro_step_radps = Eigen::Vector3d(0.05, -0.03, 0.04) * kDegToRad;
-    shock.accel_step_mps2 = Eigen::Vector3d(2.0, -1.5, 1.0) * 1e-3 * kGravity;
-    s.unit.faults.push_back(shock);
+    s.unit.faults.push_back(shock_fault(600 * hal::kNsPerSecond, 0));
     s.default_duration_s = 1800.0;
   } else if (name == "turntable") {
     s.description = "on a rate table turning at 10 °/s about the body z axis";

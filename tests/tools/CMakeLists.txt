@@ -8,6 +8,7 @@ driftless_add_gtest(tools_tests
     report_test.cpp
     command_line_test.cpp
     firmware_link_test.cpp
+    fault_option_test.cpp
   LIBS driftless::runfiles driftless::hal_posix driftless::unit_config
   LABELS tools)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,6 +20,9 @@ struct Scenario {
 
 std::span<const std::string_view> scenario_names();
 std::optional<Scenario> make_scenario(std::string_view name, UnitPreset preset);
+// The shock scenario's bias step (+0.05/−0.03/+0.04 °/s gyro, +2/−1.5/+1 mg accel, in S_i), at `at`
+// on `sensor` (0 or 1): also what `driftless --fault bias_step@T` injects.
+Fault shock_fault(hal::TimeNs at, int sensor);
 
 std::span<const std::string_view> preset_names();
 std::optional<UnitPreset> preset_by_name(std::string_view name);
