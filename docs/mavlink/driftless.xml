@@ -70,7 +70,7 @@
         <description>The accelerometer difference failed the chi-square innovation gate and was not used.</description>
       </entry>
       <entry value="32" name="DRIFTLESS_OUTPUT_FLAGS_DEGRADED">
-        <description>Neither sensor was settled (start-up or after a filter reset): the output uses unsettled data.</description>
+        <description>Neither sensor was settled (start-up or after a filter reset), or the only settled one is held out by the servo watch (SERVO_FAULT): the output uses such data.</description>
       </entry>
       <entry value="64" name="DRIFTLESS_OUTPUT_FLAGS_TIMING_ANOMALY">
         <description>The interval since the previous sample was not positive or more than five nominal periods.</description>
