@@ -16,9 +16,15 @@ void ServoWatch<Scalar>::commanded(int servo, bool both) {
   // With both moving (start-up) a bad difference could be either's: nothing to check, and no
   // reason to keep either out. Otherwise a servo held out stays out until its landing passes.
   if (both) held_[i] = false;
-  check_pending_[i] = !both;
-  checked_samples_[i] = 0;
-  accel_sum_[i].setZero();
+  if (both) check_pending_[i] = false;
+  else arm_landing_check(i);
+}
+
+template <typename Scalar>
+void ServoWatch<Scalar>::arm_landing_check(std::size_t servo) {
+  check_pending_[servo] = true;
+  checked_samples_[servo] = 0;
+  accel_sum_[servo].setZero();
 }
 
 template <typename Scalar>
@@ -43,9 +49,7 @@ typename ServoWatch<Scalar>::Finding ServoWatch<Scalar>::observe(const Vec3& gyr
     ++moved_count_[i];
     held_[i] = true;
     // Out until it has come to rest (the caller restarts its settle time) and its landing passed.
-    check_pending_[i] = true;
-    checked_samples_[i] = 0;
-    accel_sum_[i].setZero();
+    arm_landing_check(i);
     return finding;
   }
   const Scalar accel_limit = std::max(static_cast<Scalar>(kMisplacedAccelMps2), static_cast<Scalar>(kServoWatchSigmas) * accel_sigma);

@@ -56,6 +56,8 @@ class ServoWatch {
   [[nodiscard]] std::uint32_t misplacements(int servo) const { return misplaced_count_[static_cast<std::size_t>(servo)]; }
 
  private:
+  void arm_landing_check(std::size_t servo);
+
   std::array<Vec3, kSensorCount> axis_b_;
   int check_samples_;
   std::array<bool, kSensorCount> held_{};
