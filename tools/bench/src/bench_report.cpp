@@ -125,6 +125,11 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
          "The oracle knows the true noise parameters, the true angle of every servo move and the unit's true calibration. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
          "honest). Time to < 10 °/h = the start of the first 100 s window (sliding in 10 s steps) after which every window's "
          "gyro residual norm stays below 10 °/h; for a scenario with a fault, measured up to the fault, and again from it.\n";
+  if (!h.oracle_fitted.empty()) {
+    out += fmt::format("\n**Oracle experiment (`--oracle-fitted {}`): in calibrated runs the oracle takes these terms from the unit's "
+                       "fitted calibration instead of the truth, so it is no limit there.**\n",
+                       h.oracle_fitted);
+  }
   out += h.calibration_section;
   calibration_table(out, cases);
   for (const CaseSummary& c : cases) {
@@ -153,8 +158,8 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
 }
 
 std::string json_report(const ReportHeader& h, std::span<const CaseSummary> cases) {
-  std::string out = fmt::format("{{\n  \"command\": \"{}\",\n  \"seeds\": \"{}\",\n  \"duration_scale\": {},\n  \"cases\": [\n",
-                                h.command, h.seeds, json_number(h.duration_scale));
+  std::string out = fmt::format("{{\n  \"command\": \"{}\",\n  \"seeds\": \"{}\",\n  \"duration_scale\": {},\n  \"oracle_fitted\": \"{}\",\n  \"cases\": [\n",
+                                h.command, h.seeds, json_number(h.duration_scale), h.oracle_fitted);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseSummary& c = cases[i];
     out += fmt::format("    {{\"scenario\": \"{}\", \"preset\": \"{}\", \"variant\": \"{}\", \"calibration\": \"{}\", \"duration_s\": {}, \"seeds\": {}, "

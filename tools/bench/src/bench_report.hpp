@@ -15,6 +15,7 @@ struct ReportHeader {
   std::string seeds;
   double duration_scale = 1.0;
   double total_wall_s = 0.0;
+  std::string oracle_fitted;  // the terms the oracle of calibrated runs took from the fit (empty: none)
   std::string calibration_section;  // markdown: how the fitted calibrations compare with the truth
 };
 

@@ -13,6 +13,7 @@
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "calibration_runs.hpp"
 #include "oracle_config.hpp"
+#include "oracle_fitted.hpp"
 #include "truth_history.hpp"
 
 namespace driftless::bench {
@@ -85,6 +86,12 @@ est::EstimatorConfig with_calibration(est::EstimatorConfig config, const est::Ca
   return config;
 }
 
+est::EstimatorConfig oracle_estimator_config(const RunSpec& spec, const fw::UnitConfig& config, const sim::UnitCalibrationTruth& unit) {
+  est::EstimatorConfig oracle = with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit));
+  if (spec.calibration) take_fitted_terms(spec.oracle_fitted, *spec.calibration, oracle);
+  return oracle;
+}
+
 struct CommandEvent {
   double theta = 0.0;
   bool captured = false;
@@ -98,7 +105,7 @@ class Scorer final : public fw::SampleObserver {
         config_(config),
         unit_(unit),
         result_(result),
-        oracle_config_(with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit))),
+        oracle_config_(oracle_estimator_config(spec, config, unit)),
         oracle_(oracle_config_),
         baseline_geometry_(config.estimator.geometry),
         landing_estimates_(est::landing_sigma_in_use(config.estimator) != std::array<double, 2>{0.0, 0.0}),

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "driftless/estimator/calibration.hpp"
 #include "driftless/firmware/unit_config.hpp"
@@ -34,6 +35,9 @@ struct RunSpec {
   // rig run of the same unit. The oracle always knows the unit's true calibration.
   std::string calibration_mode = "none";
   std::optional<est::Calibration> calibration;
+  // Calibrated runs: the terms the oracle takes from `calibration` instead of the truth
+  // (oracle_fitted.hpp); empty, it knows the whole true calibration.
+  std::vector<std::string> oracle_fitted;
   double duration_s = 600.0;
   double converged_after_s = 300.0;  // NEES and residuals count only from here
   bool single_imu = false;           // rotation stopped right after start; scores only the single-IMU method

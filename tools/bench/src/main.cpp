@@ -22,6 +22,7 @@
 #include "driftless/cli/cli.hpp"
 #include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
+#include "oracle_fitted.hpp"
 #include "world_variants.hpp"
 
 namespace {
@@ -69,6 +70,7 @@ struct Settings {
   bool no_plot = false;
   std::string out_dir = "bench-out";
   std::string config_path;  // empty: the firmware's defaults
+  std::string oracle_fitted;  // comma-separated terms the oracle takes from the fitted calibration
   fw::UnitConfig firmware;
   std::string command;  // as typed, for the report
   std::vector<std::string> modes;
@@ -94,12 +96,26 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("--config", s.config_path,
                  "the unit configuration the scored runs use (the firmware's defaults without it; the calibration-rig "
                  "runs always use the defaults)");
+  std::string terms;
+  for (const auto& t : bench::oracle_fitted_terms()) terms += fmt::format("{}{} ({})", terms.empty() ? "" : ", ", t.key, t.description);
+  app.add_option("--oracle-fitted", s.oracle_fitted,
+                 "experiment: comma-separated calibration terms the oracle of calibrated runs takes from the fitted calibration "
+                 "instead of the truth: " + terms);
 }
 
 void check_modes(Settings& s) {
   s.modes = split(s.calibrations);
   for (const std::string& m : s.modes)
     if (m != "none" && m != "fit") throw bad_request("unknown --calibration '" + m + "'; choose none and/or fit");
+  for (const std::string& term : split(s.oracle_fitted)) {
+    if (!bench::known_oracle_fitted_term(term)) {
+      std::string known;
+      for (const auto& t : bench::oracle_fitted_terms()) known += fmt::format(" {} ({})\n", t.key, t.description);
+      throw bad_request("unknown --oracle-fitted term '" + term + "'; known:\n" + known);
+    }
+  }
+  if (!s.oracle_fitted.empty() && !s.want_fit())
+    throw bad_request("--oracle-fitted needs calibrated runs (--calibration fit): only they have a fitted calibration");
 }
 
 // Runs work(i) for i in [0, count) on `jobs` threads.
@@ -200,6 +216,7 @@ Plan plan_runs(const Settings& s, const UnitCalibrations& units) {
               spec.unit_seed = spec.seed;
               spec.calibration_mode = mode;
               if (mode == "fit") spec.calibration = units.of(preset_name, variant, spec.seed).calibration;
+              spec.oracle_fitted = split(s.oracle_fitted);
               spec.duration_s = duration_s;
               spec.converged_after_s = s.converged_after_s;
               spec.single_imu = single;
@@ -253,6 +270,7 @@ int write_report(const Settings& s, const UnitCalibrations& units, const Plan& p
   header.seeds = s.seeds == 1 ? fmt::format("{}", s.first_seed)
                               : fmt::format("{}–{}", s.first_seed, s.first_seed + static_cast<std::uint64_t>(s.seeds) - 1);
   header.duration_scale = s.scale;
+  header.oracle_fitted = s.oracle_fitted;
   if (s.want_fit()) header.calibration_section = bench::fit_check_markdown(units.results, kRigSeedOffset);
   std::vector<bench::CaseSummary> summaries;
   for (const Plan::Case& c : plan.cases) {
