@@ -25,7 +25,8 @@ const std::array<Eigen::Vector3d, 6> kUpInB = {Eigen::Vector3d::UnitZ(),  -Eigen
 // cover ω·0.15/2 each, the four reversals (0.3 s each) 0.6875·ω·0.3 each, so the constant-rate
 // holds take 720°/30 °/s − 0.975 s = 23.025 s and the swing 23.025 + 1.5 = 24.525 s.
 constexpr double kSwing_s = 24.525;
-constexpr double kTotal_s = 5.0 + 6.0 * (50.0 + kSwing_s) + 5.0 * 10.0;  // 502.15 s
+constexpr double kRest_s = 200.0;
+constexpr double kTotal_s = 5.0 + 6.0 * (kRest_s + kSwing_s) + 5.0 * 10.0;  // 1402.15 s
 
 TEST(SimPhysicsRotaryTable, TimelineHasTheProcedureLengthsInOrder) {
   const RotaryTableProcedure procedure;
@@ -42,7 +43,7 @@ TEST(SimPhysicsRotaryTable, TimelineHasTheProcedureLengthsInOrder) {
     const auto& swing = timeline[2 + 3 * static_cast<std::size_t>(k)];
     EXPECT_EQ(rest.kind, ProcedureSegmentKind::rest);
     EXPECT_EQ(rest.orientation, k);
-    EXPECT_NEAR(rest.end_s - rest.start_s, 50.0, 1e-9);
+    EXPECT_NEAR(rest.end_s - rest.start_s, kRest_s, 1e-9);
     EXPECT_EQ(swing.kind, ProcedureSegmentKind::swing);
     EXPECT_EQ(swing.orientation, k);
     EXPECT_NEAR(swing.end_s - swing.start_s, kSwing_s, 1e-9);
@@ -70,7 +71,7 @@ TEST(SimPhysicsRotaryTable, ConstantRateWindowsAlternateAndCoverTheLegs) {
     const double expected = (leg == 0 || leg == 4) ? first_leg_hold : middle_leg_hold;
     EXPECT_NEAR(windows[w].end_s - windows[w].start_s, expected, 1e-12) << w;
   }
-  EXPECT_NEAR(windows[0].start_s, 55.15, 1e-9);  // lead-in + rest + the 0.15 s start ramp
+  EXPECT_NEAR(windows[0].start_s, 5.0 + kRest_s + 0.15, 1e-9);  // lead-in + rest + the 0.15 s start ramp
 }
 
 TEST(SimPhysicsRotaryTable, SwingsTurnAboutUpAtTheTableRateAndReachTheTurningPoints) {

@@ -25,7 +25,9 @@ std::vector<TableOrientation> default_table_orientations();
 struct RotaryTableProcedure {
   std::vector<TableOrientation> orientations = default_table_orientations();
   double lead_in_s = 5.0;   // at rest in the first orientation before its rest segment
-  double rest_s = 50.0;     // > 2 cycles of the 22.4 s servo schedule
+  // ~9 cycles of the 22.4 s servo schedule. 50 s (2 cycles) left the fit's G and C_g errors as
+  // the lab's largest gyro term (docs/results.md, "A longer rest on the rig").
+  double rest_s = 200.0;
   double swing_rate_radps = 0.52359877559829887;      // 30 °/s, |table rate| while swinging
   double swing_amplitude_rad = 1.5707963267948966;    // 90°: the turning points are ±amplitude
   // Legs of the swing: 0 → +A → −A → … → 0; with 5 legs the table turns 90, 180, 180, 180, 90°.
