@@ -24,6 +24,7 @@ target_compile_definitions(tools_tests PRIVATE
   DRIFTLESS_FIRMWARE_EXE="$<TARGET_FILE:driftless>"  # replay must reproduce the firmware bit for bit
   DRIFTLESS_ALLAN_EXE="$<TARGET_FILE:driftless-allan>"
   DRIFTLESS_CALIBRATE_EXE="$<TARGET_FILE:driftless-calibrate>"
-  DRIFTLESS_BENCH_EXE="$<TARGET_FILE:driftless-bench>")
+  DRIFTLESS_BENCH_EXE="$<TARGET_FILE:driftless-bench>"
+  DRIFTLESS_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tools_tests driftless-recv driftless-replay driftless-report driftless driftless-allan driftless-calibrate
                  driftless-bench)

@@ -3,6 +3,7 @@
 // status every program documents, whatever CLI11's own code for the error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -30,6 +31,20 @@ TEST(ToolsCommandLine, HelpAnswersWithStatusZero) {
   for (const Program& p : programs()) {
     EXPECT_EQ(run_tool(std::string(p.exe) + " --help", dir), 0) << p.name << ": " << read_text(dir / "stderr.txt");
     EXPECT_NE(read_text(dir / "stdout.txt").find("Usage"), std::string::npos) << p.name;
+  }
+}
+
+// "driftless-allan 0.1.0 (commit 1a2b3c4d5e6f)": the commit is what a bug report needs.
+TEST(ToolsCommandLine, VersionNamesTheProgramTheVersionAndTheCommit) {
+  const fs::path dir = scratch_dir();
+  for (const Program& p : programs()) {
+    EXPECT_EQ(run_tool(std::string(p.exe) + " --version", dir), 0) << p.name << ": " << read_text(dir / "stderr.txt");
+    const std::string out = read_text(dir / "stdout.txt");
+    const std::string expected_start = std::string(p.name) + " " + DRIFTLESS_PROJECT_VERSION + " (commit ";
+    EXPECT_EQ(out.rfind(expected_start, 0), 0u) << p.name << ": " << out;
+    const std::string commit = out.substr(std::min(out.size(), expected_start.size()), 12);
+    const bool is_hash = commit.size() == 12 && commit.find_first_not_of("0123456789abcdef") == std::string::npos;
+    EXPECT_TRUE(is_hash || commit.rfind("unknown", 0) == 0) << p.name << ": " << out;
   }
 }
 

@@ -1,5 +1,7 @@
 #include "driftless/cli/cli.hpp"
 
+#include "driftless/cli/version.hpp"
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -9,13 +11,18 @@ namespace driftless::cli {
 std::optional<int> parse(CLI::App& app, int argc, const char* const* argv) {
   try {
     app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kBadCommandLine;
   }
   return std::nullopt;
+}
+
+void add_version_flag(CLI::App& app, std::string_view program) {
+  app.set_version_flag("--version", fmt::format("{} {}", program, build_version()),
+                       "print the version and the git commit it was built from, then exit");
 }
 
 void report(std::string_view program, std::string_view message) {

@@ -24,9 +24,12 @@ struct Stop {
   std::string message;
 };
 
-// Parses the command line. Empty: go on. Otherwise the status main() returns: 0 after --help,
-// kBadCommandLine after a parse error (CLI11's message is printed first).
+// Parses the command line. Empty: go on. Otherwise the status main() returns: 0 after --help or
+// --version, kBadCommandLine after a parse error (CLI11's message is printed first).
 std::optional<int> parse(CLI::App& app, int argc, const char* const* argv);
+
+// Gives `app` the --version flag: "program 0.1.0 (commit 1a2b3c4d5e6f)" (version.hpp).
+void add_version_flag(CLI::App& app, std::string_view program);
 
 // A program's whole main(): `describe(app, settings)` declares its options, the command line is
 // parsed, and `steps(settings)` runs (see run()).
@@ -54,6 +57,7 @@ int run_main(std::string_view program, std::string description, int argc, const 
   Settings settings;
   CLI::App app{std::move(description)};
   describe(app, settings);
+  add_version_flag(app, program);
   if (const auto status = parse(app, argc, argv)) return *status;
   return run(program, [&] { return steps(settings); });
 }
