@@ -157,6 +157,40 @@ TEST_F(AllanCli, IrregularSpacingIsReportedWithHowMuch) {
   EXPECT_EQ(err().find("irregular"), std::string::npos) << err();
 }
 
+// A filter's start-up at the head of corrected.csv: --from-s leaves it out, and the white noise
+// after it reads out as it was made.
+TEST_F(AllanCli, FromSecondsAnalysesOnlyTheRowsFromThatTime) {
+  const fs::path input = dir_ / "startup.csv";
+  {
+    const auto gyro = testing::white_rate_noise(20'000, kGyroDensity, 0.01, 1);
+    csv::CsvWriter writer(input, {"t_s", "gyro_x"});
+    for (std::size_t i = 0; i < gyro.size(); ++i) {
+      const double t = 0.01 * static_cast<double>(i);
+      const double startup = t < 50.0 ? 0.05 * std::exp(-t / 5.0) : 0.0;  // 10 000 °/h decaying
+      writer.write_row({t, gyro[i] + startup});
+    }
+    writer.close();
+  }
+  const auto first_n_terms = [&] {
+    csv::CsvReader curve(dir_ / "allan.csv");
+    EXPECT_TRUE(curve.next_row());
+    return curve.number(5);
+  };
+  const std::string args = "'" + input.string() + "' --columns gyro_x --rate 100 --no-plot --out '" + dir_.string() + "'";
+  ASSERT_EQ(run(args), 0) << err();
+  const double all_rows = first_n_terms();
+  ASSERT_EQ(run(args + " --from-s 50"), 0) << err();
+  EXPECT_EQ(all_rows - first_n_terms(), 5000.0);  // the 5 000 rows before t = 50 s are gone
+  csv::CsvReader noise(dir_ / "noise.csv");
+  ASSERT_TRUE(noise.next_row());
+  EXPECT_NEAR(noise.number(2) / (kGyroDensity * 180.0 / std::numbers::pi * 60.0), 1.0, 0.05);
+  EXPECT_EQ(noise.text(4), "");  // no start-up hump read as a bias-instability floor
+
+  EXPECT_EQ(run(args + " --from-s 500"), 1);
+  EXPECT_NE(err().find("no row has t_s >= 500"), std::string::npos) << err();
+  EXPECT_EQ(run(args + " --from-s -1"), 2);
+}
+
 TEST_F(AllanCli, ScaleConvertsDegreesPerSecondToSi) {
   const fs::path input = dir_ / "dps.csv";
   {

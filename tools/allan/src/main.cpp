@@ -1,11 +1,14 @@
 // driftless-allan: overlapping Allan deviation and IEEE 952 noise read-outs of recorded IMU
 // columns. Exit status: 0 success, 1 bad input, 2 bad command line, 3 plot not produced.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +34,7 @@ struct Settings {
   std::string out_dir = ".";
   std::string time_column = "t_s";
   double rate_hz = 0.0;
+  std::optional<double> from_s;  // only rows with time >= from_s
   int points_per_decade = 10;
   std::string kind;
   std::vector<std::string> scales;
@@ -87,6 +91,32 @@ double sample_interval_s(const Settings& settings, const std::string& file, cons
   return spacing.median_s;
 }
 
+// The rows of `table` whose time is at least `from_s`, every column cut alike. A filter's start-up
+// (the first seconds of corrected.csv) would otherwise dominate the long averaging times.
+csv::NumericColumns rows_from(const csv::NumericColumns& table, const std::string& time_column, double from_s,
+                              const std::string& file) {
+  const std::vector<double>& t = table.column(time_column);
+  std::vector<std::size_t> kept;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t[r] >= from_s) kept.push_back(r);
+  }
+  if (kept.empty()) {
+    double last = t.front();
+    for (double v : t) last = std::max(last, v);
+    std::ostringstream message;
+    message << file << ": no row has " << time_column << " >= " << from_s << " (--from-s); the latest is " << last << " s";
+    throw InputError(message.str());
+  }
+  csv::NumericColumns out;
+  out.names = table.names;
+  out.values.resize(table.values.size());
+  for (std::size_t c = 0; c < table.values.size(); ++c) {
+    out.values[c].reserve(kept.size());
+    for (std::size_t r : kept) out.values[c].push_back(table.values[c][r]);
+  }
+  return out;
+}
+
 std::vector<allan::ColumnAnalysis> analyse(const Settings& settings) {
   std::vector<double> scales;
   for (const auto& token : settings.scales) scales.push_back(parse_scale(token));
@@ -106,15 +136,18 @@ std::vector<allan::ColumnAnalysis> analyse(const Settings& settings) {
   for (std::size_t f = 0; f < settings.files.size(); ++f) {
     const std::string& file = settings.files[f];
     std::vector<std::string> wanted = settings.columns;
-    if (settings.rate_hz <= 0.0) {
+    if (settings.rate_hz <= 0.0 || settings.from_s) {
       csv::CsvReader probe(file);
       if (!probe.find_column(settings.time_column)) {
-        throw InputError(file + ":1: no '" + settings.time_column +
-                         "' column to take the sample interval from: pass --rate HZ");
+        throw InputError(file + ":1: no '" + settings.time_column + "' column to " +
+                         (settings.from_s ? "select rows by --from-s" : "take the sample interval from: pass --rate HZ"));
       }
-      wanted.push_back(settings.time_column);
+      if (std::find(wanted.begin(), wanted.end(), settings.time_column) == wanted.end()) {
+        wanted.push_back(settings.time_column);
+      }
     }
-    const csv::NumericColumns table = csv::read_numeric_columns(file, wanted);
+    csv::NumericColumns table = csv::read_numeric_columns(file, wanted);
+    if (settings.from_s) table = rows_from(table, settings.time_column, *settings.from_s, file);
     double tau0_s = 0.0;
     try {
       tau0_s = sample_interval_s(settings, file, table);
@@ -211,6 +244,9 @@ void describe_command_line(CLI::App& app, Settings& settings) {
   app.add_option("--rate", settings.rate_hz, "sample rate in Hz (default: median spacing of the time column)")
       ->check(cli::positive_number());
   app.add_option("--time-column", settings.time_column, "time-stamp column in seconds")->capture_default_str();
+  app.add_option("--from-s", settings.from_s,
+                 "analyse only the rows whose time column is at least S seconds (skip the filter's start-up)")
+      ->check(cli::non_negative_number());
   app.add_option("--points-per-decade", settings.points_per_decade, "tau grid density")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
@@ -230,7 +266,7 @@ void describe_command_line(CLI::App& app, Settings& settings) {
   app.add_flag("--no-plot", settings.no_plot, "write the CSV files only (no gnuplot needed)");
   app.footer(
       "Example:\n"
-      "  driftless-allan raw.csv corrected.csv --columns gyro_x,gyro_y,gyro_z --out allan_out\n"
+      "  driftless-allan raw.csv corrected.csv --columns gyro_x,gyro_y,gyro_z --from-s 60 --out allan_out\n"
       "  driftless-allan mpu.csv --columns gyro_x_dps,acc_x_g --scale deg,g --rate 99.317\n"
       "Exit status: 0 success, 1 bad input, 2 bad command line, 3 plot not produced (CSVs written).");
 }
