@@ -139,13 +139,21 @@ void StreamPublisher::publish_sample(const StreamSample& sample, const est::Esti
   }
 }
 
+HeartbeatIdentity heartbeat_identity(std::uint8_t component_id) {
+  if (component_id == static_cast<std::uint8_t>(mav::MavComponent::autopilot1)) {
+    return {static_cast<std::uint8_t>(mav::MavType::generic), static_cast<std::uint8_t>(mav::MavAutopilot::generic)};
+  }
+  return {static_cast<std::uint8_t>(mav::MavType::onboard_controller), static_cast<std::uint8_t>(mav::MavAutopilot::invalid)};
+}
+
 void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estimator<double>& estimator, const UnitHealth& health,
                                        const LoopCounters& counters, std::uint16_t last_output_flags) {
   if (now_usec >= next_heartbeat_usec_) {
     next_heartbeat_usec_ = now_usec + kHeartbeatIntervalUsec;
     mav::msg::Heartbeat m;
-    m.type = static_cast<std::uint8_t>(mav::MavType::onboard_controller);
-    m.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::invalid);
+    const HeartbeatIdentity identity = heartbeat_identity(encoder_.component_id());
+    m.type = identity.type;
+    m.autopilot = identity.autopilot;
     m.base_mode = 0;
     m.custom_mode = health.rotation_enabled ? 1u : 0u;
     m.system_status = static_cast<std::uint8_t>(health.critical ? mav::MavState::critical : mav::MavState::active);

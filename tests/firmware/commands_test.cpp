@@ -17,6 +17,7 @@ class LaptopLink final : public hal::ByteStream {
   hal::StreamResult write(std::span<const std::uint8_t> bytes) override {
     parser.feed(bytes, [&](const mav::Frame& f) {
       if (auto ack = mav::decode<mav::msg::CommandAck>(f)) acks.push_back(*ack);
+      if (auto heartbeat = mav::decode<mav::msg::Heartbeat>(f)) heartbeats.push_back({f.system_id, f.component_id, *heartbeat});
     });
     return {hal::StreamResult::Status::ok, bytes.size()};
   }
@@ -39,9 +40,16 @@ class LaptopLink final : public hal::ByteStream {
   mav::Parser parser;
   std::deque<std::uint8_t> to_unit;
   std::vector<mav::msg::CommandAck> acks;
+  struct SeenHeartbeat {
+    std::uint8_t system_id;
+    std::uint8_t component_id;
+    mav::msg::Heartbeat message;
+  };
+  std::vector<SeenHeartbeat> heartbeats;
 };
 
-mav::msg::CommandLong command(mav::DriftlessCommand c, float p1 = 0, float p2 = 0, std::uint8_t system = 1, std::uint8_t component = 200) {
+mav::msg::CommandLong command(mav::DriftlessCommand c, float p1 = 0, float p2 = 0, std::uint8_t system = 1,
+                          std::uint8_t component = fw::UnitConfig{}.link.component_id) {
   mav::msg::CommandLong m;
   m.target_system = system;
   m.target_component = component;
@@ -49,6 +57,36 @@ mav::msg::CommandLong command(mav::DriftlessCommand c, float p1 = 0, float p2 = 
   m.param1 = p1;
   m.param2 = p2;
   return m;
+}
+
+// QGroundControl lists a vehicle only for a HEARTBEAT from component 1 with a system id other than 0
+// and a type other than GCS, ONBOARD_CONTROLLER, GIMBAL or ADSB (MultiVehicleManager); pymavlink's
+// probably_vehicle_heartbeat(), which MAVProxy picks its target with, also refuses autopilot
+// INVALID. The default unit sends one both take. As a component beside an autopilot it must not
+// claim to be one.
+TEST(FirmwareCommands, TheHeartbeatIsOneAGroundStationListsAndAComponentOneWhenConfiguredSo) {
+  for (const std::uint8_t component : {std::uint8_t{1}, std::uint8_t{200}}) {
+    LaptopLink link;
+    fw::UnitConfig config;
+    config.link.component_id = component;
+    SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), config, 6, &link);
+    ASSERT_TRUE(run.start()) << run.last_error;
+    run.run_for(3.0);
+    ASSERT_GE(link.heartbeats.size(), 3u);
+    for (const auto& seen : link.heartbeats) {
+      EXPECT_EQ(seen.system_id, 1);
+      EXPECT_EQ(seen.component_id, component);
+      EXPECT_EQ(seen.message.mavlink_version, 3);
+      EXPECT_EQ(seen.message.system_status, static_cast<std::uint8_t>(mav::MavState::active));
+      if (component == 1) {
+        EXPECT_EQ(seen.message.type, static_cast<std::uint8_t>(mav::MavType::generic));
+        EXPECT_EQ(seen.message.autopilot, static_cast<std::uint8_t>(mav::MavAutopilot::generic));
+      } else {
+        EXPECT_EQ(seen.message.type, static_cast<std::uint8_t>(mav::MavType::onboard_controller));
+        EXPECT_EQ(seen.message.autopilot, static_cast<std::uint8_t>(mav::MavAutopilot::invalid));
+      }
+    }
+  }
 }
 
 TEST(FirmwareCommands, AppliedAnsweredAndGarbageCountedNotFatal) {

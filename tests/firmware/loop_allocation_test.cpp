@@ -50,7 +50,7 @@ class CommandLink final : public hal::ByteStream {
 mav::msg::CommandLong command(mav::DriftlessCommand c, float p1 = 0, float p2 = 0) {
   mav::msg::CommandLong m;
   m.target_system = 1;
-  m.target_component = 200;
+  m.target_component = fw::UnitConfig{}.link.component_id;
   m.command = static_cast<std::uint16_t>(c);
   m.param1 = p1;
   m.param2 = p2;

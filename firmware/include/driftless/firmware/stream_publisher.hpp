@@ -62,6 +62,18 @@ class FrameSink {
   virtual void on_frame(std::span<const std::uint8_t> frame) = 0;
 };
 
+// What the HEARTBEAT says the unit is. Component 1 (MAV_COMP_ID_AUTOPILOT1, the default) presents the
+// unit as a vehicle of its own: type GENERIC, autopilot GENERIC, which is what QGroundControl needs
+// to list it (it drops heartbeats of other components and of type ONBOARD_CONTROLLER, GCS, GIMBAL,
+// ADSB). Any other component id is a component beside the system's autopilot: type
+// ONBOARD_CONTROLLER, autopilot INVALID, as MAVLink asks of a component that is not the flight
+// controller, so a ground station does not take it for a second vehicle (docs/mavlink/protocol.md).
+struct HeartbeatIdentity {
+  std::uint8_t type = 0;
+  std::uint8_t autopilot = 0;
+};
+HeartbeatIdentity heartbeat_identity(std::uint8_t component_id);
+
 class StreamPublisher {
  public:
   // `tx` null: nothing is queued for a link (frames still reach the sink).

@@ -40,7 +40,9 @@ struct LinkSettings {
   double bias_rate_hz = 10.0;
   double status_rate_hz = 1.0;
   std::uint8_t system_id = 1;
-  std::uint8_t component_id = 200;  // MAV_COMP_ID_IMU
+  // 1 (MAV_COMP_ID_AUTOPILOT1): the unit is a vehicle of its own to a ground station; beside an
+  // autopilot on the same system id, 200 (MAV_COMP_ID_IMU). See heartbeat_identity().
+  std::uint8_t component_id = 1;
 };
 
 // Where the chips are on a real board (ignored by the simulated unit).
