@@ -32,7 +32,8 @@ Unit open_unit(const Options& o, const std::optional<sim::Scenario>& scenario, c
     TruthWindow* window = unit.window_.get();  // heap-held: the sinks keep its address when Unit moves
     if (!o.truth_path.empty()) {
       try {
-        unit.truth_csv_ = std::make_unique<simboard::TruthRecorder>(o.truth_path);
+        unit.truth_csv_ = std::make_unique<simboard::TruthRecorder>(
+            o.truth_path, simboard::FilterBiasTruth(config.estimator, unit.sim_->unit().calibration_truth()));
       } catch (const csv::CsvError& e) {
         throw cli::Stop{cli::kBadInput, e.what()};
       }

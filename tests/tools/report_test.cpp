@@ -12,7 +12,9 @@ namespace {
 run::Vec3 arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 // A run folder (via driftless-recv of a synthetic tlog) and the matching truth.csv.
-fs::path make_run(const fs::path& dir) {
+// `filter_truth`: truth.csv also has the filters' truth (here the raw bias again, as for a unit
+// without calibration errors); without it the file is one from before those columns.
+fs::path make_run(const fs::path& dir, bool filter_truth = false) {
   const SyntheticStream s = make_stream(4000, 31);
   {
     std::ofstream out(dir / "unit.tlog", std::ios::binary);
@@ -30,6 +32,10 @@ fs::path make_run(const fs::path& dir) {
     t.gyro_bias_radps = {arr(kGyroBias[0]), arr(kGyroBias[1])};
     t.accel_bias_mps2 = {arr(kAccelBias[0]), arr(kAccelBias[1])};
     t.temp_c = {static_cast<double>(m.temp1), static_cast<double>(m.temp2)};
+    if (filter_truth) {
+      t.filter_gyro_bias_radps = t.gyro_bias_radps;
+      t.filter_accel_bias_mps2 = t.accel_bias_mps2;
+    }
     truth.write(t);
   }
   truth.close();
@@ -54,11 +60,25 @@ TEST(ToolsReport, BuildsEveryFigureAndTheSummaryWithTruth) {
   }
   const std::string md = read_text(dir / "report" / "summary.md");
   EXPECT_NE(md.find("Final bias estimates vs truth"), std::string::npos);
+  // An old truth.csv: the table says its truth is the raw bias, which a calibrated filter does not hold.
+  EXPECT_NE(md.find("truth = the raw sensor bias"), std::string::npos) << md;
+  EXPECT_NE(md.find("Largest |error| / σ"), std::string::npos) << md;
   EXPECT_NE(md.find("| duration | "), std::string::npos);
   EXPECT_NE(md.find("Angle random walk"), std::string::npos);
   EXPECT_NE(md.find("t = 5.0 … 15.0 s"), std::string::npos) << md;
   EXPECT_EQ(md.find("not drawn"), std::string::npos) << md;
   EXPECT_NE(read_text(dir / "stdout.txt").find("Residual bias"), std::string::npos);
+}
+
+TEST(ToolsReport, TheFiltersTruthIsUsedWhenTruthCsvHasIt) {
+  const fs::path dir = scratch_dir();
+  const fs::path run_dir = make_run(dir, true);
+  ASSERT_EQ(run_tool(DRIFTLESS_REPORT_EXE " " + quoted(run_dir) + " --truth " + quoted(dir / "truth.csv") + " --out " +
+                         quoted(dir / "report") + " --coast-start 5 --coast-s 10", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::string md = read_text(dir / "report" / "summary.md");
+  EXPECT_NE(md.find("truth = the bias each filter should hold"), std::string::npos) << md;
+  EXPECT_NE(read_text(dir / "report" / "bias_error.gp").find("the bias each filter should hold"), std::string::npos);
 }
 
 TEST(ToolsReport, WithoutTruthSaysTheResidualIsNotKnowable) {

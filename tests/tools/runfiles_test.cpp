@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <optional>
 
@@ -34,7 +35,68 @@ TEST(ToolsRunfiles, HeadersAreExactlyTheSpecifiedColumns) {
             "sbg2_y,sbg2_z,sba1_x,sba1_y,sba1_z,sba2_x,sba2_y,sba2_z");
   EXPECT_EQ(first_line(dir / "r.csv"),
             "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2");
-  EXPECT_EQ(run::truth_columns().size(), 23u);
+  // truth.csv: the 23 columns of old files, then the filters' truth at the end.
+  { run::TruthWriter(dir / "t.csv").close(); }
+  EXPECT_EQ(first_line(dir / "t.csv"),
+            "t_s,omega_x,omega_y,omega_z,f_x,f_y,f_z,theta1,theta2,bg1_x,bg1_y,bg1_z,bg2_x,bg2_y,bg2_z,ba1_x,ba1_y,ba1_z,"
+            "ba2_x,ba2_y,ba2_z,temp1,temp2,bg1_filter_x,bg1_filter_y,bg1_filter_z,bg2_filter_x,bg2_filter_y,bg2_filter_z,"
+            "ba1_filter_x,ba1_filter_y,ba1_filter_z,ba2_filter_x,ba2_filter_y,ba2_filter_z");
+}
+
+// A truth.csv from before the filter columns still reads (they come back NaN); in a new one they
+// may be NaN (a servo moving) and read back bit-exact otherwise, while the other columns stay finite.
+TEST(ToolsRunfiles, TruthFilterColumnsAreOptionalAndMayBeUnknown) {
+  const fs::path dir = scratch_dir();
+  std::string old_header = "t_s,omega_x,omega_y,omega_z,f_x,f_y,f_z,theta1,theta2";
+  for (const char* name : {"bg1", "bg2", "ba1", "ba2"}) {
+    for (const char* axis : {"_x", "_y", "_z"}) old_header += std::string(",") + name + axis;
+  }
+  old_header += ",temp1,temp2";
+  {
+    std::ofstream old(dir / "old.csv");
+    old << old_header << "\n";
+    for (int r = 0; r < 2; ++r) {
+      old << r;
+      for (int c = 1; c < 23; ++c) old << "," << 0.5 * c;
+      old << "\n";
+    }
+  }
+  const std::vector<run::TruthRow> old_rows = run::read_truth_file(dir / "old.csv");
+  ASSERT_EQ(old_rows.size(), 2u);
+  EXPECT_EQ(old_rows[1].temp_c[1], 11.0);
+  EXPECT_TRUE(std::isnan(old_rows[1].filter_gyro_bias_radps[0][0]));
+
+  run::TruthRow known;
+  known.t_s = 1.0;
+  known.filter_gyro_bias_radps = {{{1e-3, -2e-3, 3e-3}, {4e-3, 5e-3, -6e-3}}};
+  known.filter_accel_bias_mps2 = {{{0.1, 0.2, 0.3}, {-0.4, 0.5, 0.6}}};
+  run::TruthRow moving;  // filter fields left unknown
+  moving.t_s = 2.0;
+  {
+    run::TruthWriter writer(dir / "new.csv");
+    writer.write(known);
+    writer.write(moving);
+    writer.close();
+  }
+  const std::vector<run::TruthRow> rows = run::read_truth_file(dir / "new.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].filter_gyro_bias_radps, known.filter_gyro_bias_radps);
+  EXPECT_EQ(rows[0].filter_accel_bias_mps2, known.filter_accel_bias_mps2);
+  EXPECT_TRUE(std::isnan(rows[1].filter_accel_bias_mps2[1][2]));
+
+  run::TruthRow broken = known;
+  broken.omega_radps[1] = std::numeric_limits<double>::quiet_NaN();
+  {
+    run::TruthWriter writer(dir / "broken.csv");
+    writer.write(broken);
+    writer.close();
+  }
+  try {
+    run::read_truth_file(dir / "broken.csv");
+    FAIL() << "a NaN true rate was read";
+  } catch (const csv::CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("omega_y"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ToolsRunfiles, RowsReadBackBitExact) {

@@ -44,6 +44,16 @@ const std::vector<std::string>& truth_columns() {
     for (const char* name : {"bg1", "bg2", "ba1", "ba2"}) append_xyz(c, name);
     c.emplace_back("temp1");
     c.emplace_back("temp2");
+    for (const std::string& name : truth_filter_bias_columns()) c.push_back(name);
+    return c;
+  }();
+  return columns;
+}
+
+const std::vector<std::string>& truth_filter_bias_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c;
+    for (const char* name : {"bg1_filter", "bg2_filter", "ba1_filter", "ba2_filter"}) append_xyz(c, name);
     return c;
   }();
   return columns;

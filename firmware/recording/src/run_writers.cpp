@@ -62,6 +62,10 @@ void TruthWriter::write(const TruthRow& row) {
   }
   cells.emplace_back(row.temp_c[0]);
   cells.emplace_back(row.temp_c[1]);
+  for (const PerSensor3* group : {&row.filter_gyro_bias_radps, &row.filter_accel_bias_mps2}) {
+    append(cells, (*group)[0]);
+    append(cells, (*group)[1]);
+  }
   csv_.write_row(cells);
 }
 

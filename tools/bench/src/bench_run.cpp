@@ -9,6 +9,7 @@
 
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/filter_bias_truth.hpp"
 #include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "calibration_runs.hpp"
@@ -31,13 +32,9 @@ Eigen::Vector3d rotate(const est::Geometry& g, int sensor, double angle, const E
 // near a multiple of the sample rate aliases to near 0 Hz (docs/results.md, flight).
 Eigen::Vector3d scored_rate(const sim::TruthSample& t) { return t.omega_b_radps - t.vibration_rate_b_radps; }
 Eigen::Vector3d scored_force(const sim::TruthSample& t) { return t.specific_force_b_mps2 - t.vibration_force_b_mps2; }
-// The same at sensor k, in S_k, for the bias a filter should hold and the turn-on calibration.
-Eigen::Vector3d scored_rate(const sim::TruthSample& t, std::size_t k) {
-  return t.omega_s_radps[k] - t.vibration_rate_s_radps[k];
-}
-Eigen::Vector3d scored_force(const sim::TruthSample& t, std::size_t k) {
-  return t.specific_force_s_mps2[k] - t.vibration_force_s_mps2[k];
-}
+// The same at sensor k, in S_k (the turn-on calibration's reference).
+using simboard::scored_force;
+using simboard::scored_rate;
 
 // A dual-IMU sample waiting for the oracle: it needs the angle each servo really settled at,
 // which the truth shows only settle_s after the command changed.
@@ -47,39 +44,7 @@ struct OracleItem {
   sim::TruthSample truth;
 };
 
-// The bias a filter should hold, in its own (corrected) coordinates: the corrected noise-free
-// measurement minus the de-rotated true input. Uncalibrated it is the true bias plus what scale,
-// misalignment and end-point errors add at the current end point; with a perfect calibration it is
-// K·b (the filter's biases live after the scale correction).
-struct EffectiveBias {
-  std::array<Eigen::Vector3d, 2> gyro, accel;
-};
-
-EffectiveBias effective_bias(const est::EstimatorConfig& config, const sim::UnitCalibrationTruth& unit,
-                             const std::array<double, 2>& angle_rad, const sim::TruthSample& tr) {
-  EffectiveBias b;
-  for (std::size_t k = 0; k < 2; ++k) {
-    const est::SensorCorrectionT<double> c = est::sensor_correction<double>(config.sensor_calibration[k]);
-    const sim::SensorCalibrationTruth& t = unit.sensor[k];
-    const Eigen::Vector3d accel = c.accel_inverse * (t.accel_scale_misalignment * scored_force(tr, k) + tr.accel_bias_mps2[k]);
-    // The true gyro bias holds G·f_S with the vibration in f_S; take that part out with the rest.
-    const Eigen::Vector3d gyro_bias = tr.gyro_bias_radps[k] - t.g_sensitivity * tr.vibration_force_s_mps2[k];
-    const Eigen::Vector3d gyro = c.gyro_inverse * (t.gyro_scale_misalignment * scored_rate(tr, k) + gyro_bias) -
-                                 c.gyro_g_compensation * accel;
-    const Eigen::Matrix3d to_body = est::sensor_to_body<double>(config.geometry, static_cast<int>(k), angle_rad[k]);
-    b.gyro[k] = gyro - to_body.transpose() * scored_rate(tr);
-    b.accel[k] = accel - to_body.transpose() * scored_force(tr);
-  }
-  return b;
-}
-
-// The oracle's calibration: the unit's true parameters, with the end points at the angles the
-// servos really settle at (the oracle de-rotates with the true angle of every move).
-est::Calibration true_calibration(const sim::UnitCalibrationTruth& unit) {
-  EndAngles settled{};
-  for (std::size_t k = 0; k < 2; ++k) settled[k] = unit.sensor[k].settled_angle_rad;
-  return truth_calibration(unit, settled, settled);
-}
+using simboard::true_calibration;
 
 est::EstimatorConfig with_calibration(est::EstimatorConfig config, const est::Calibration& calibration) {
   est::apply_calibration(calibration, config);
@@ -108,12 +73,8 @@ class Scorer final : public fw::SampleObserver {
         oracle_config_(oracle_estimator_config(spec, config, unit)),
         oracle_(oracle_config_),
         baseline_geometry_(config.estimator.geometry),
-        landing_estimates_(est::landing_sigma_in_use(config.estimator) != std::array<double, 2>{0.0, 0.0}),
-        firmware_at_true_angles_(config.estimator) {
+        filter_bias_truth_(config.estimator, unit) {
     baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
-    // A filter that estimates every landing should hold the bias seen through the true rotation,
-    // not the one that also carries each move's landing error.
-    firmware_at_true_angles_.geometry = oracle_config_.geometry;
   }
 
   void attach(const fw::Superloop& loop) { loop_ = &loop; }
@@ -143,9 +104,7 @@ class Scorer final : public fw::SampleObserver {
     }
     score(Method::ours, t, out.gyro_radps, out.accel_mps2, scored_rate(tr), scored_force(tr));
     if (out.settled[0] && out.settled[1]) {
-      const EffectiveBias b = landing_estimates_
-                                  ? effective_bias(firmware_at_true_angles_, unit_, {tr.theta_rad[0], tr.theta_rad[1]}, tr)
-                                  : effective_bias(config_.estimator, unit_, {s.input.command_rad[0], s.input.command_rad[1]}, tr);
+      const simboard::FilterBias b = filter_bias_truth_.at(tr, {s.input.command_rad[0], s.input.command_rad[1]});
       score_bias(0, t, loop_->estimator(), b.gyro.data(), b.accel.data());
     }
     score_baselines(s, out, tr);
@@ -279,7 +238,8 @@ class Scorer final : public fw::SampleObserver {
       const sim::TruthSample& tr = item.truth;
       score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, scored_rate(tr), scored_force(tr));
       if (o.settled[0] && o.settled[1]) {
-        const EffectiveBias b = effective_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
+        const simboard::FilterBias b =
+            simboard::filter_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
         score_bias(1, item.input.t_s, oracle_, b.gyro.data(), b.accel.data());
       }
       pending_.pop_front();
@@ -301,8 +261,7 @@ class Scorer final : public fw::SampleObserver {
   est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
   est::Geometry baseline_geometry_;
-  bool landing_estimates_;
-  est::EstimatorConfig firmware_at_true_angles_;  // the firmware's sensor corrections, the true end points
+  simboard::FilterBiasTruth filter_bias_truth_;  // what the firmware's filters should hold
   TruthHistory truths_;
   std::array<std::vector<CommandEvent>, 2> events_;
   std::array<double, 2> last_command_{};

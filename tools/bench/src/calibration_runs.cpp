@@ -99,26 +99,6 @@ FitCheck check_fit(const cal::CalibrationFit& fit, const est::Calibration& truth
 
 }  // namespace
 
-est::Calibration truth_calibration(const sim::UnitCalibrationTruth& truth, const EndAngles& angle_rad,
-                                   const EndAngles& true_angle_rad) {
-  est::Calibration c;
-  for (int i = 0; i < 2; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const sim::SensorCalibrationTruth& t = truth.sensor[k];
-    est::PhysicalSensorParameters p;
-    p.accel_scale_misalignment = t.accel_scale_misalignment;
-    p.gyro_scale_misalignment = t.gyro_scale_misalignment;
-    p.gyro_g_sensitivity = t.g_sensitivity;
-    for (std::size_t e = 0; e < 2; ++e) {
-      p.endpoints.angle_rad[e] = angle_rad[k][e];
-      p.endpoints.sensor_to_body[e] = Eigen::AngleAxisd(true_angle_rad[k][e], t.servo_axis_b).toRotationMatrix() * t.mounting;
-    }
-    est::set_in_symmetric_gauge(p, i, c);
-  }
-  c.id = est::calibration_id(c);
-  return c;
-}
-
 std::string fit_check_markdown(const std::vector<UnitCalibration>& units, std::uint64_t rig_seed_offset) {
   if (units.empty()) return {};
   // Edge units per group: scale/misalignment in ppm, G in °/h per g, end points in arcseconds.

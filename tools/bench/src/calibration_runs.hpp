@@ -9,6 +9,7 @@
 
 #include "driftless/calibrate/calibration_fit.hpp"
 #include "driftless/estimator/calibration.hpp"
+#include "driftless/sim_board/filter_bias_truth.hpp"
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "driftless/sim_hal/sensor_presets.hpp"
 
@@ -40,10 +41,8 @@ std::string fit_check_markdown(const std::vector<UnitCalibration>& units, std::u
 UnitCalibration calibrate_unit(sim::UnitPreset preset, const std::string& variant, std::uint64_t unit_seed,
                                std::uint64_t rig_run_seed);
 
-// The simulator's true calibration of a unit in the symmetric gauge: end e of servo i as measured
-// at de-rotation angle angle_rad[i][e] while the horn truly stands at true_angle_rad[i][e].
-using EndAngles = std::array<std::array<double, 2>, 2>;
-est::Calibration truth_calibration(const sim::UnitCalibrationTruth& truth, const EndAngles& angle_rad,
-                                   const EndAngles& true_angle_rad);
+// The simulator's true calibration in the symmetric gauge (shared with the truth.csv writer).
+using simboard::EndAngles;
+using simboard::truth_calibration;
 
 }  // namespace driftless::bench

@@ -27,9 +27,6 @@ const run::Vec3& estimate(const run::BiasRow& r, const Panel& p) {
 const run::Vec3& sigma(const run::BiasRow& r, const Panel& p) {
   return p.gyro ? r.gyro_sigma_radps[p.sensor] : r.accel_sigma_mps2[p.sensor];
 }
-const run::Vec3& truth_of(const run::TruthRow& t, const Panel& p) {
-  return p.gyro ? t.gyro_bias_radps[p.sensor] : t.accel_bias_mps2[p.sensor];
-}
 
 // The y range of the part after the filter converged: the prior σ at turn-on is so wide that it
 // would flatten everything that follows.
@@ -58,11 +55,12 @@ std::string bias_script(const RunData& run, const std::filesystem::path& png, bo
     Range range;
     for (const run::BiasRow& r : run.bias) {
       columns[0].push_back(r.t_s);
-      const run::TruthRow* t = run.has_truth() ? &run.truth[run.truth_index(r.t_s)] : nullptr;
+      const run::TruthRow* t = run.bias_truth_row(r.t_s);
       for (std::size_t a = 0; a < 3; ++a) {
         const double est = estimate(r, p)[a] * scale(p.gyro);
         const double sig = sigma(r, p)[a] * scale(p.gyro);
-        const double tru = t != nullptr ? truth_of(*t, p)[a] * scale(p.gyro) : std::nan("");
+        const double tru =
+            t != nullptr ? RunData::bias_truth(*t, run.has_filter_truth(), p.gyro, p.sensor)[a] * scale(p.gyro) : std::nan("");
         const double value = error_mode ? est - tru : est;
         const double centre = error_mode ? 0.0 : est;
         columns[1 + 4 * a].push_back(value);
@@ -97,12 +95,11 @@ std::string bias_script(const RunData& run, const std::filesystem::path& png, bo
     plots.push_back(plot);
     ranges.push_back(range.text());
   }
-  script += "set multiplot layout 2,2 title " +
-            gnuplot_title(error_mode ? "Bias estimate minus truth, with the filter's ±1σ band (each sensor's own frame)"
-                                     : std::string("Bias estimates with ±1σ bands") +
-                                           (run.has_truth() ? ", truth dashed" : " (no truth given)") +
-                                           " (each sensor's own frame)") +
-            " font ',14'\n";
+  std::string title = error_mode ? "Bias estimate minus truth, with the filter's ±1σ band (each sensor's own frame)"
+                                  : std::string("Bias estimates with ±1σ bands") +
+                                        (run.has_truth() ? ", truth dashed" : " (no truth given)") + " (each sensor's own frame)";
+  if (run.has_truth()) title.append("\n").append(run.bias_truth_description(false));
+  script += "set multiplot layout 2,2 title " + gnuplot_title(title) + " font ',14'\n";
   script += "set xlabel 'time  [s]'\nset key outside right top\n";
   for (std::size_t pi = 0; pi < 4; ++pi) {
     const Panel& p = kPanels[pi];

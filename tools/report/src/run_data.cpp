@@ -1,5 +1,7 @@
 #include "run_data.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -52,6 +54,34 @@ std::size_t RunData::truth_index(double t_s) const {
   return static_cast<std::size_t>(((t_s - before->t_s) <= (it->t_s - t_s) ? before : it) - truth.begin());
 }
 
+const run::TruthRow* RunData::bias_truth_row(double t_s) const {
+  if (truth.empty()) return nullptr;
+  const std::size_t nearest = truth_index(t_s);
+  if (!filter_truth_) return &truth[nearest];
+  for (std::size_t i = nearest + 1; i-- > 0;) {
+    if (truth[i].t_s < t_s - 10.0) break;
+    if (std::isfinite(truth[i].filter_gyro_bias_radps[0][0])) return &truth[i];
+  }
+  return nullptr;
+}
+
+const run::Vec3& RunData::bias_truth(const run::TruthRow& row, bool filter, bool gyro, std::size_t sensor) {
+  if (filter) return gyro ? row.filter_gyro_bias_radps[sensor] : row.filter_accel_bias_mps2[sensor];
+  return gyro ? row.gyro_bias_radps[sensor] : row.accel_bias_mps2[sensor];
+}
+
+std::string RunData::bias_truth_description(bool markdown) const {
+  if (truth.empty()) return "no truth given";
+  // gnuplot's enhanced text takes '_' for a subscript: figures name the columns without it.
+  const std::string columns = markdown ? "truth.csv's `*_filter` columns" : "truth.csv's filter columns";
+  if (filter_truth_) {
+    return "truth = the bias each filter should hold: the true bias after the calibration's correction, g-sensitivity "
+           "compensated (" + columns + ")";
+  }
+  return "truth = the raw sensor bias (" + columns + " are missing: written by an older driftless); with a calibration "
+         "loaded the filters estimate the bias after its correction, so the difference is not their error";
+}
+
 RunData load_run(const std::filesystem::path& dir, const std::optional<std::filesystem::path>& truth_file) {
   RunData data;
   data.dir = dir;
@@ -98,6 +128,12 @@ RunData load_run(const std::filesystem::path& dir, const std::optional<std::file
     require_increasing_time(data.truth, *truth_path);
     if (data.truth.empty()) throw std::runtime_error(truth_path->string() + ": no data rows");
     data.truth_path = truth_path;
+    for (const run::TruthRow& row : data.truth) {
+      if (std::isfinite(row.filter_gyro_bias_radps[0][0])) {
+        data.filter_truth_ = true;
+        break;
+      }
+    }
   }
   return data;
 }

@@ -31,6 +31,19 @@ struct RunData {
   [[nodiscard]] double converged_t_s() const;
   // Index of the truth row nearest in time to t_s (truth must be present).
   [[nodiscard]] std::size_t truth_index(double t_s) const;
+
+  // The truth a bias estimate compares with. With truth.csv's *_filter columns (a truth.csv from
+  // this driftless): what each filter should hold, i.e. the bias after the calibration's correction
+  // with the g-sensitivity compensated; the nearest row at or before t_s that has it (they are
+  // empty while a servo moves), or null when there is none within 10 s. Without those columns: the
+  // raw sensor bias, which a calibrated unit's filter does not estimate.
+  [[nodiscard]] bool has_filter_truth() const { return filter_truth_; }
+  [[nodiscard]] const run::TruthRow* bias_truth_row(double t_s) const;
+  [[nodiscard]] static const run::Vec3& bias_truth(const run::TruthRow& row, bool filter, bool gyro, std::size_t sensor);
+  // One line that says which truth the bias figures and table use (Markdown or figure text).
+  [[nodiscard]] std::string bias_truth_description(bool markdown) const;
+
+  bool filter_truth_ = false;  // set by load_run
 };
 
 // Throws csv::CsvError (naming file, line, column) or std::runtime_error (missing files, a

@@ -64,10 +64,12 @@ void residuals(std::string& md, const RunData& run, const CorrectedGyroSeries& c
 
 void final_biases(std::string& md, const RunData& run) {
   md += "## Final bias estimates";
-  md += run.has_truth() ? " vs truth\n\n" : "\n\n(no truth given)\n\n";
-  md += "| bias | estimate | ±1σ | truth | error | unit |\n|---|---:|---:|---:|---:|---|\n";
+  md += run.has_truth() ? " vs truth\n\n" + run.bias_truth_description(true) + ".\n\n" : "\n\n(no truth given)\n\n";
+  md += "| bias | estimate | ±1σ | truth | error | error / σ | unit |\n|---|---:|---:|---:|---:|---:|---|\n";
   const run::BiasRow& b = run.bias.back();
-  const run::TruthRow* t = run.has_truth() ? &run.truth[run.truth_index(b.t_s)] : nullptr;
+  const run::TruthRow* t = run.bias_truth_row(b.t_s);
+  double worst_ratio = -1.0;
+  std::string worst_name;
   for (int kind = 0; kind < 2; ++kind) {
     const bool gyro = kind == 0;
     for (std::size_t i = 0; i < 2; ++i) {
@@ -75,15 +77,24 @@ void final_biases(std::string& md, const RunData& run) {
         const double s = gyro ? kDegPerHourPerRadPerSecond : kMilliGPerMps2;
         const double est = (gyro ? b.gyro_bias_radps : b.accel_bias_mps2)[i][a] * s;
         const double sig = (gyro ? b.gyro_sigma_radps : b.accel_sigma_mps2)[i][a] * s;
-        const double tru = t != nullptr ? (gyro ? t->gyro_bias_radps : t->accel_bias_mps2)[i][a] * s : std::nan("");
+        const double tru = t != nullptr ? RunData::bias_truth(*t, run.has_filter_truth(), gyro, i)[a] * s : std::nan("");
+        const double ratio = sig > 0.0 ? std::abs(est - tru) / sig : std::nan("");
+        const std::string name = std::string(gyro ? "gyro " : "accel ") + std::to_string(i + 1) + " " + kAxis[a];
+        if (std::isfinite(ratio) && ratio > worst_ratio) worst_ratio = ratio, worst_name = name;
         const char* f = gyro ? "%+.2f" : "%+.3f";
-        md += std::string("| ") + (gyro ? "gyro " : "accel ") + std::to_string(i + 1) + " " + kAxis[a] + " | " + fmt(f, est) +
-              " | " + fmt(gyro ? "%.2f" : "%.3f", sig) + " | " + fmt(f, tru) + " | " + fmt(f, est - tru) + " | " +
-              (gyro ? "°/h" : "mg") + " |\n";
+        md += "| " + name + " | " + fmt(f, est) + " | " + fmt(gyro ? "%.2f" : "%.3f", sig) + " | " + fmt(f, tru) + " | " +
+              fmt(f, est - tru) + " | " + fmt("%.1f", ratio) + " | " + (gyro ? "°/h" : "mg") + " |\n";
       }
     }
   }
-  md += "\n(at t = " + fmt("%.3f", b.t_s) + " s, each sensor in its own frame)\n\n";
+  md += "\n(at t = " + fmt("%.3f", b.t_s) + " s, each sensor in its own frame";
+  if (t != nullptr && std::abs(t->t_s - b.t_s) > 0.01) md += "; truth at t = " + fmt("%.3f", t->t_s) + " s, the last with both servos at an end";
+  md += ")\n\n";
+  if (worst_ratio >= 0.0) {
+    md += "Largest |error| / σ: **" + fmt("%.1f", worst_ratio) + "** (" + worst_name + "). ";
+    md += worst_ratio <= 3.0 ? "Every estimate is within 3σ of its truth.\n\n"
+                             : "Beyond 3σ: the filter is not consistent with this truth (its σ is too small, or the truth is not what it estimates).\n\n";
+  }
 }
 
 void noise(std::string& md, const AllanSet& allan) {

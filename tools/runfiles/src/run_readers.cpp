@@ -142,10 +142,26 @@ std::vector<RawRow> read_raw_file(const std::filesystem::path& path) {
 }
 
 std::vector<TruthRow> read_truth_file(const std::filesystem::path& path) {
-  NumericRowReader reader(path, truth_columns());
+  // Files from before the filter columns have the others only; those columns alone may be NaN.
+  const std::vector<std::string>& filter = truth_filter_bias_columns();
+  const bool has_filter = csv::CsvReader(path).find_column(filter.front()).has_value();
+  std::vector<std::string> columns(truth_columns().begin(), truth_columns().end() - static_cast<std::ptrdiff_t>(filter.size()));
+  const std::size_t base_count = columns.size();
+  if (has_filter) columns.insert(columns.end(), filter.begin(), filter.end());
+  ReadOptions options;
+  options.allow_nan = has_filter;
+  NumericRowReader reader(path, columns, options);
   std::vector<double> v;
   std::vector<TruthRow> rows;
   while (reader.next(v)) {
+    bool refused = false;
+    for (std::size_t c = 0; c < v.size() && !refused; ++c) {
+      if (std::isinf(v[c]) || (c < base_count && std::isnan(v[c]))) {
+        reader.refuse_row(c, "not a finite number");  // throws: this reader does not skip rows
+        refused = true;
+      }
+    }
+    if (refused) continue;
     TruthRow row;
     std::size_t k = 1;
     row.t_s = v[0];
@@ -158,6 +174,13 @@ std::vector<TruthRow> read_truth_file(const std::filesystem::path& path) {
       (*group)[1] = take3(v, k);
     }
     row.temp_c = {v[k], v[k + 1]};
+    k += 2;
+    if (has_filter) {
+      for (PerSensor3* group : {&row.filter_gyro_bias_radps, &row.filter_accel_bias_mps2}) {
+        (*group)[0] = take3(v, k);
+        (*group)[1] = take3(v, k);
+      }
+    }
     rows.push_back(row);
   }
   return rows;

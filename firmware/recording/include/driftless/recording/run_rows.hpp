@@ -6,6 +6,7 @@
 //   truth.csv      what the simulated unit really experienced (written by the firmware's --truth).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,14 @@ struct TruthRow {
   PerSensor3 gyro_bias_radps{};
   PerSensor3 accel_bias_mps2{};
   std::array<double, 2> temp_c{};
+  // What each bias filter should hold, in its own coordinates (after the calibration's correction,
+  // g-sensitivity compensated; simboard::FilterBiasTruth): what its estimates compare with. NaN
+  // while a servo moves, and in files written before these columns existed.
+  PerSensor3 filter_gyro_bias_radps = kUnknown;
+  PerSensor3 filter_accel_bias_mps2 = kUnknown;
+
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  static constexpr PerSensor3 kUnknown{{{kNaN, kNaN, kNaN}, {kNaN, kNaN, kNaN}}};
 };
 
 // Header rows, exactly as the files carry them.
@@ -55,6 +64,8 @@ const std::vector<std::string>& corrected_columns();
 const std::vector<std::string>& bias_columns();
 const std::vector<std::string>& raw_columns();
 const std::vector<std::string>& truth_columns();
+// The last columns of truth.csv, TruthRow's filter_* fields; readers take files without them.
+const std::vector<std::string>& truth_filter_bias_columns();
 
 // The file names inside a run folder.
 inline constexpr const char* kCorrectedFile = "corrected.csv";
