@@ -164,6 +164,10 @@
       <field type="uint8_t" name="rotation_enabled">1 while the rotation schedule runs, 0 when stopped.</field>
       <field type="uint32_t" name="tx_frames_dropped">Frames the unit could not queue because the link was full (never silently lost).</field>
       <field type="uint32_t" name="calibration_id">Identifier of the loaded calibration; 0 = uncalibrated.</field>
+      <extensions/>
+      <field type="uint32_t[2]" name="servo_uncommanded_motions">Times each servo turned without a command (a stall catching up, a slip), per servo (index 0: servo 1).</field>
+      <field type="uint32_t[2]" name="servo_misplacements">Times each servo came to rest far from where it was sent, per servo.</field>
+      <field type="uint8_t" name="servos_held_out" display="bitmask">Servos whose sensor the servo watch holds out of the output now: bit 0 servo 1, bit 1 servo 2.</field>
     </message>
   </messages>
 </mavlink>

@@ -175,6 +175,9 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.fifo_overflows = health.fifo_overflows;
     m.sensor_resets = health.sensor_resets;
     m.pairing_drops = health.pairing_drops;
+    m.servo_uncommanded_motions = health.servo_uncommanded_motions;
+    m.servo_misplacements = health.servo_misplacements;
+    m.servos_held_out = health.servos_held_out;
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

@@ -282,6 +282,16 @@ UnitHealth Superloop::health() const {
   h.rx_bad_frames = static_cast<std::uint32_t>(rx.crc_errors + rx.length_errors + rx.incompatible_frames);
   h.rx_unknown_messages = static_cast<std::uint32_t>(rx.unknown_messages);
   h.calibration_id = estimator_.config().calibration_id;
+  const auto& watch = estimator_.servo_watch();
+  for (int i = 0; i < 2; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    h.servo_uncommanded_motions[k] = watch.uncommanded_motions(i);
+    h.servo_misplacements[k] = watch.misplacements(i);
+    if (watch.holds_out(i)) {
+      h.servos_held_out = static_cast<std::uint8_t>(h.servos_held_out | (1u << i));
+      h.critical = true;
+    }
+  }
   return h;
 }
 

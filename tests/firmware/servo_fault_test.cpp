@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "driftless/mavlink/dialect.hpp"
+#include "driftless/mavlink/parser.hpp"
 #include "sim_run.hpp"
 
 namespace driftless::test {
@@ -104,6 +106,49 @@ TEST(FirmwareServoFault, AServoThatStopsShortIsFoundAndHeldOutOfTheOutput) {
   }
   // Held out of every sample not flagged degraded.
   EXPECT_EQ(r.late_samples_without_faulty_sensor, r.late_samples);
+}
+
+// What a ground station sees of it: HEARTBEAT goes CRITICAL while a sensor is held out, and
+// DRIFTLESS_STATUS counts the misplacements and says which servo is out.
+class HealthLink final : public hal::ByteStream {
+ public:
+  hal::StreamResult write(std::span<const std::uint8_t> bytes) override {
+    parser_.feed(bytes, [&](const mav::Frame& f) {
+      if (auto h = mav::decode<mav::msg::Heartbeat>(f)) heartbeat_states.push_back(h->system_status);
+      if (auto st = mav::decode<mav::msg::DriftlessStatus>(f)) statuses.push_back(*st);
+    });
+    return {hal::StreamResult::Status::ok, bytes.size()};
+  }
+  hal::StreamResult read(std::span<std::uint8_t>) override { return {hal::StreamResult::Status::would_block, 0}; }
+  std::vector<std::uint8_t> heartbeat_states;
+  std::vector<mav::msg::DriftlessStatus> statuses;
+
+ private:
+  mav::Parser parser_;
+};
+
+TEST(FirmwareServoFault, AHeldOutServoMakesTheHeartbeatCriticalAndIsCountedInTheStatus) {
+  auto unit = SimRun::scenario("lab", sim::UnitPreset::datasheet);
+  sim::Fault short_stop;
+  short_stop.kind = sim::FaultKind::servo_stop_short;
+  short_stop.target = 1;
+  short_stop.at = 12 * hal::kNsPerSecond;
+  short_stop.magnitude = 10.0 * kDeg;
+  unit.faults = {short_stop};
+  HealthLink link;
+  SimRun run(unit, fw::UnitConfig{}, 3, &link);
+  ASSERT_TRUE(run.start()) << run.last_error;
+  run.run_for(10.0);
+  ASSERT_FALSE(link.statuses.empty());
+  EXPECT_EQ(link.statuses.back().servos_held_out, 0);
+  EXPECT_EQ(link.heartbeat_states.back(), static_cast<std::uint8_t>(mav::MavState::active));
+  run.run_for(35.0);
+  const mav::msg::DriftlessStatus& last = link.statuses.back();
+  EXPECT_EQ(last.servos_held_out, 0b10);
+  EXPECT_GE(last.servo_misplacements[1], 2u);
+  EXPECT_EQ(last.servo_misplacements[0], 0u);
+  EXPECT_EQ(last.servo_misplacements[1], run.loop->estimator().servo_watch().misplacements(1));
+  EXPECT_EQ(link.heartbeat_states.back(), static_cast<std::uint8_t>(mav::MavState::critical));
 }
 
 }  // namespace

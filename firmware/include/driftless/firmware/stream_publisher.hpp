@@ -37,7 +37,12 @@ struct UnitHealth {
   std::uint32_t rx_bad_frames = 0;
   std::uint32_t rx_unknown_messages = 0;
   std::uint32_t calibration_id = 0;
-  bool critical = false;  // a sensor is not running or its data froze: HEARTBEAT says MAV_STATE_CRITICAL
+  std::array<std::uint32_t, 2> servo_uncommanded_motions{};
+  std::array<std::uint32_t, 2> servo_misplacements{};
+  std::uint8_t servos_held_out = 0;  // bit i: the servo watch holds sensor i + 1 out
+  // A sensor is not running, its data froze, or the servo watch holds it out: HEARTBEAT says
+  // MAV_STATE_CRITICAL.
+  bool critical = false;
 };
 
 struct StreamRates {
