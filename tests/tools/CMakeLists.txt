@@ -9,9 +9,12 @@ driftless_add_gtest(tools_tests
     command_line_test.cpp
     firmware_link_test.cpp
     fault_option_test.cpp
+    recv_status_line_test.cpp
+    # recv's status line is a part of the program, tested as such.
+    ${PROJECT_SOURCE_DIR}/tools/recv/src/status_line.cpp
   LIBS driftless::runfiles driftless::hal_posix driftless::unit_config
   LABELS tools)
-target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools/recv/src)
 # GCC 12 reports a false -Wrestrict inside libstdc++ on "literal" + std::string chains, which the
 # command lines of these tests are built from (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -61,8 +61,9 @@ void describe_command_line(CLI::App& app, Settings& s) {
       "Examples:\n"
       "  driftless-recv /dev/ttyUSB0 --baud 921600 --out run1 --tlog run1/stream.tlog   (Ctrl-C to stop)\n"
       "  driftless-recv run1/stream.tlog --out run1-again\n"
-      "The live status line (stderr, terminals only) shows frame rate, CRC errors, sequence gaps and the\n"
-      "current bias estimates in deg/h and mg; a summary of everything dropped is printed at the end.");
+      "The live status line (stderr, terminals only) shows frame rate, CRC errors, sequence gaps, unit time,\n"
+      "notable output flags, the calibration, the largest bias sigma and the current bias estimates in deg/h\n"
+      "and mg; a summary of everything dropped is printed at the end.");
 }
 
 void check_source(const Settings& s) {

@@ -2,8 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <numbers>
+#include <utility>
+
+#include "driftless/estimator/estimator.hpp"
 
 namespace driftless::recv {
 namespace {
@@ -22,6 +27,32 @@ std::string triple(const run::Vec3& v, double scale, const char* format) {
   return out;
 }
 
+double largest(const run::PerSensor3& v) {
+  double m = 0.0;
+  for (const run::Vec3& s : v) {
+    for (double x : s) m = std::max(m, x);
+  }
+  return m;
+}
+
+// The output flags a person watching should notice, by name; "ok" when none is set.
+std::string flag_names(std::uint16_t flags) {
+  namespace f = est::output_flags;
+  constexpr std::array<std::pair<std::uint16_t, const char*>, 6> kNotable{{{f::degraded, "DEGRADED"},
+                                                                           {f::servo_fault, "SERVO-FAULT"},
+                                                                           {f::timing_anomaly, "TIMING"},
+                                                                           {f::gyro_rejected, "gyro-rejected"},
+                                                                           {f::accel_rejected, "accel-rejected"},
+                                                                           {f::filter_recovered, "recovered"}}};
+  std::string out;
+  for (const auto& [bit, name] : kNotable) {
+    if ((flags & bit) == 0) continue;
+    if (!out.empty()) out += ",";
+    out += name;
+  }
+  return out.empty() ? "ok" : out;
+}
+
 }  // namespace
 
 std::string status_text(double frames_per_s, const mav::ParserStats& stats, const run::StreamRows& rows) {
@@ -30,7 +61,26 @@ std::string status_text(double frames_per_s, const mav::ParserStats& stats, cons
                 static_cast<unsigned long long>(stats.frames_ok), static_cast<unsigned long long>(stats.crc_errors),
                 static_cast<unsigned long long>(stats.sequence_gaps));
   std::string text = head;
+  if (const auto t_usec = rows.latest_sample_usec()) {
+    char t[32];
+    std::snprintf(t, sizeof t, "  t %.1f s", static_cast<double>(*t_usec) * 1e-6);
+    text += t;
+  }
+  if (const auto& status = rows.latest_status()) {
+    text += "  flags " + flag_names(status->output_flags);
+    char cal[32];
+    if (status->calibration_id == 0) {
+      std::snprintf(cal, sizeof cal, "  uncalibrated");
+    } else {
+      std::snprintf(cal, sizeof cal, "  cal %08x", static_cast<unsigned>(status->calibration_id));
+    }
+    text += cal;
+  }
   if (const auto& b = rows.latest_bias()) {
+    char sigma[64];
+    std::snprintf(sigma, sizeof sigma, "  σ ≤ %.1f °/h %.2f mg", largest(b->gyro_sigma_radps) * kDegPerHourPerRadPerSecond,
+                  largest(b->accel_sigma_mps2) * kMilliGPerMps2);
+    text += sigma;
     text += "  bg1" + triple(b->gyro_bias_radps[0], kDegPerHourPerRadPerSecond, " %+.0f");
     text += " bg2" + triple(b->gyro_bias_radps[1], kDegPerHourPerRadPerSecond, " %+.0f") + " °/h";
     text += "  ba1" + triple(b->accel_bias_mps2[0], kMilliGPerMps2, " %+.1f");

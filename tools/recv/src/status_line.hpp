@@ -1,6 +1,8 @@
 #pragma once
 // The live one-line status driftless-recv shows on a terminal: frame rate, frames, CRC errors,
-// sequence gaps and the latest bias estimates in °/h (gyro) and mg (accelerometer).
+// sequence gaps, the unit's time, the notable output flags and the calibration (from the latest
+// DRIFTLESS_STATUS), the largest bias σ and the latest bias estimates in °/h (gyro) and mg
+// (accelerometer).
 #include <chrono>
 #include <cstdint>
 #include <string>
