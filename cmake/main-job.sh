@@ -11,7 +11,7 @@ seconds=${2:-1800}
 out=out/main-job
 rm -rf "$out"
 mkdir -p "$out"
-echo "main job: calibrating simulated unit 1 on the virtual rotary table (six orientations, ~23.5 min of unit time)"
+echo "main job: calibrating simulated unit 1 on the virtual rotary table (six orientations, ~37 min of unit time)"
 "$build/bin/driftless" --scenario calibration-rig --uncalibrated --unit-seed 1 --seed 1001 --quiet \
   --record "$out/calibration-rig.tlog" | tee "$out/calibration-rig-summary.txt"
 "$build/bin/driftless-calibrate" "$out/calibration-rig.tlog" --latitude-deg 52 --out "$out/calibration.toml" \

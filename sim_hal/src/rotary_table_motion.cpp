@@ -77,16 +77,23 @@ std::vector<SwingRatePiece> build_swing(const RotaryTableProcedure& p) {
 
 std::vector<TableOrientation> default_table_orientations() {
   return {
-      {"+z up", 0.0, 0.0, 0.0},         {"-z up", 180.0 * kDeg, 0.0, 0.0}, {"+x up", 0.0, -90.0 * kDeg, 0.0},
-      {"-x up", 0.0, 90.0 * kDeg, 0.0}, {"+y up", 90.0 * kDeg, 0.0, 0.0},  {"-y up", -90.0 * kDeg, 0.0, 0.0},
+      // Sensor 2's G_yy is seen only with gravity along body z, and a level unit cannot estimate
+      // it in use: these two rests are three times the others (docs/results.md, "Where the rig's
+      // time goes").
+      {"+z up", 0.0, 0.0, 0.0, 600.0},                 {"-z up", 180.0 * kDeg, 0.0, 0.0, 600.0},
+      {"+x up", 0.0, -90.0 * kDeg, 0.0, std::nullopt}, {"-x up", 0.0, 90.0 * kDeg, 0.0, std::nullopt},
+      {"+y up", 90.0 * kDeg, 0.0, 0.0, std::nullopt},  {"-y up", -90.0 * kDeg, 0.0, 0.0, std::nullopt},
   };
 }
 
 void validate(const RotaryTableProcedure& p) {
   if (p.orientations.empty()) throw std::invalid_argument("rotary table: needs at least one orientation");
-  for (const TableOrientation& o : p.orientations)
+  for (const TableOrientation& o : p.orientations) {
     if (!std::isfinite(o.roll_rad) || !std::isfinite(o.pitch_rad) || !std::isfinite(o.yaw_rad))
       throw std::invalid_argument("rotary table: orientation '" + o.name + "' has a non-finite angle");
+    if (o.rest_s && !finite_non_negative(*o.rest_s))
+      throw std::invalid_argument("rotary table: orientation '" + o.name + "' has a rest_s that is not >= 0");
+  }
   if (!finite_non_negative(p.lead_in_s) || !finite_non_negative(p.rest_s))
     throw std::invalid_argument("rotary table: lead_in_s and rest_s must be >= 0");
   if (!finite_positive(p.swing_rate_radps) || !finite_positive(p.swing_amplitude_rad))
@@ -95,6 +102,11 @@ void validate(const RotaryTableProcedure& p) {
     throw std::invalid_argument("rotary table: turnaround_s and reorient_s must be > 0");
   if (p.swing_legs < 2) throw std::invalid_argument("rotary table: swing_legs must be >= 2");
   (void)build_swing(p);
+}
+
+double rest_duration_s(const RotaryTableProcedure& procedure, int orientation) {
+  const TableOrientation& o = procedure.orientations.at(static_cast<std::size_t>(orientation));
+  return o.rest_s.value_or(procedure.rest_s);
 }
 
 std::vector<SwingRatePiece> swing_rate_profile(const RotaryTableProcedure& procedure) {
@@ -119,7 +131,7 @@ std::vector<ProcedureSegment> procedure_timeline(const RotaryTableProcedure& pro
   append(ProcedureSegmentKind::lead_in, 0, procedure.lead_in_s);
   const int count = static_cast<int>(procedure.orientations.size());
   for (int k = 0; k < count; ++k) {
-    append(ProcedureSegmentKind::rest, k, procedure.rest_s);
+    append(ProcedureSegmentKind::rest, k, rest_duration_s(procedure, k));
     append(ProcedureSegmentKind::swing, k, swing_s);
     if (k + 1 < count) append(ProcedureSegmentKind::reorient, k, procedure.reorient_s);
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -25,8 +26,9 @@ const std::array<Eigen::Vector3d, 6> kUpInB = {Eigen::Vector3d::UnitZ(),  -Eigen
 // cover ω·0.15/2 each, the four reversals (0.3 s each) 0.6875·ω·0.3 each, so the constant-rate
 // holds take 720°/30 °/s − 0.975 s = 23.025 s and the swing 23.025 + 1.5 = 24.525 s.
 constexpr double kSwing_s = 24.525;
-constexpr double kRest_s = 200.0;
-constexpr double kTotal_s = 5.0 + 6.0 * (kRest_s + kSwing_s) + 5.0 * 10.0;  // 1402.15 s
+// The rests: 600 s in "+z up" and "-z up", 200 s in the other four.
+constexpr std::array<double, 6> kRest_s = {600.0, 600.0, 200.0, 200.0, 200.0, 200.0};
+constexpr double kTotal_s = 5.0 + 2.0 * 600.0 + 4.0 * 200.0 + 6.0 * kSwing_s + 5.0 * 10.0;  // 2202.15 s
 
 TEST(SimPhysicsRotaryTable, TimelineHasTheProcedureLengthsInOrder) {
   const RotaryTableProcedure procedure;
@@ -43,7 +45,8 @@ TEST(SimPhysicsRotaryTable, TimelineHasTheProcedureLengthsInOrder) {
     const auto& swing = timeline[2 + 3 * static_cast<std::size_t>(k)];
     EXPECT_EQ(rest.kind, ProcedureSegmentKind::rest);
     EXPECT_EQ(rest.orientation, k);
-    EXPECT_NEAR(rest.end_s - rest.start_s, kRest_s, 1e-9);
+    EXPECT_NEAR(rest.end_s - rest.start_s, kRest_s[static_cast<std::size_t>(k)], 1e-9);
+    EXPECT_NEAR(rest_duration_s(procedure, k), kRest_s[static_cast<std::size_t>(k)], 1e-12);
     EXPECT_EQ(swing.kind, ProcedureSegmentKind::swing);
     EXPECT_EQ(swing.orientation, k);
     EXPECT_NEAR(swing.end_s - swing.start_s, kSwing_s, 1e-9);
@@ -71,7 +74,7 @@ TEST(SimPhysicsRotaryTable, ConstantRateWindowsAlternateAndCoverTheLegs) {
     const double expected = (leg == 0 || leg == 4) ? first_leg_hold : middle_leg_hold;
     EXPECT_NEAR(windows[w].end_s - windows[w].start_s, expected, 1e-12) << w;
   }
-  EXPECT_NEAR(windows[0].start_s, 5.0 + kRest_s + 0.15, 1e-9);  // lead-in + rest + the 0.15 s start ramp
+  EXPECT_NEAR(windows[0].start_s, 5.0 + kRest_s[0] + 0.15, 1e-9);  // lead-in + rest + the 0.15 s start ramp
 }
 
 TEST(SimPhysicsRotaryTable, SwingsTurnAboutUpAtTheTableRateAndReachTheTurningPoints) {
@@ -188,6 +191,11 @@ TEST(SimPhysicsRotaryTable, UnusableProceduresAreRefused) {
   p = RotaryTableProcedure{};
   p.orientations.clear();
   EXPECT_THROW(procedure_timeline(p), std::invalid_argument);
+  p = RotaryTableProcedure{};
+  p.orientations[3].rest_s = -1.0;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  p.orientations[3].rest_s = std::nan("");
+  EXPECT_THROW(validate(p), std::invalid_argument);
   p = RotaryTableProcedure{};
   p.swing_rate_radps = 0.0;
   WorldConfig config = test::perfect_world();

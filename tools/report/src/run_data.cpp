@@ -57,7 +57,7 @@ std::size_t RunData::truth_index(double t_s) const {
 const run::TruthRow* RunData::bias_truth_row(double t_s) const {
   if (truth.empty()) return nullptr;
   const std::size_t nearest = truth_index(t_s);
-  if (!filter_truth_) return &truth[nearest];
+  if (!filter_truth) return &truth[nearest];
   for (std::size_t i = nearest + 1; i-- > 0;) {
     if (truth[i].t_s < t_s - 10.0) break;
     if (std::isfinite(truth[i].filter_gyro_bias_radps[0][0])) return &truth[i];
@@ -74,7 +74,7 @@ std::string RunData::bias_truth_description(bool markdown) const {
   if (truth.empty()) return "no truth given";
   // gnuplot's enhanced text takes '_' for a subscript: figures name the columns without it.
   const std::string columns = markdown ? "truth.csv's `*_filter` columns" : "truth.csv's filter columns";
-  if (filter_truth_) {
+  if (filter_truth) {
     return "truth = the bias each filter should hold: the true bias after the calibration's correction, g-sensitivity "
            "compensated (" + columns + ")";
   }
@@ -130,7 +130,7 @@ RunData load_run(const std::filesystem::path& dir, const std::optional<std::file
     data.truth_path = truth_path;
     for (const run::TruthRow& row : data.truth) {
       if (std::isfinite(row.filter_gyro_bias_radps[0][0])) {
-        data.filter_truth_ = true;
+        data.filter_truth = true;
         break;
       }
     }

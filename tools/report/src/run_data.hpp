@@ -37,13 +37,13 @@ struct RunData {
   // with the g-sensitivity compensated; the nearest row at or before t_s that has it (they are
   // empty while a servo moves), or null when there is none within 10 s. Without those columns: the
   // raw sensor bias, which a calibrated unit's filter does not estimate.
-  [[nodiscard]] bool has_filter_truth() const { return filter_truth_; }
+  [[nodiscard]] bool has_filter_truth() const { return filter_truth; }
   [[nodiscard]] const run::TruthRow* bias_truth_row(double t_s) const;
   [[nodiscard]] static const run::Vec3& bias_truth(const run::TruthRow& row, bool filter, bool gyro, std::size_t sensor);
   // One line that says which truth the bias figures and table use (Markdown or figure text).
   [[nodiscard]] std::string bias_truth_description(bool markdown) const;
 
-  bool filter_truth_ = false;  // set by load_run
+  bool filter_truth = false;  // truth.csv has the *_filter columns (set by load_run)
 };
 
 // Throws csv::CsvError (naming file, line, column) or std::runtime_error (missing files, a

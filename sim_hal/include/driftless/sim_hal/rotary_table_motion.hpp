@@ -6,6 +6,7 @@
 // the tests, the benchmark and docs/sim.md ("Calibration rig") describe the same procedure.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,16 +18,19 @@ struct TableOrientation {
   double roll_rad = 0.0;
   double pitch_rad = 0.0;
   double yaw_rad = 0.0;
+  // This orientation's rest, when it differs from RotaryTableProcedure::rest_s.
+  std::optional<double> rest_s;
 };
 
-// "+z up", "-z up", "+x up", "-x up", "+y up", "-y up", in that order.
+// "+z up", "-z up", "+x up", "-x up", "+y up", "-y up", in that order; the first two rest 600 s.
 std::vector<TableOrientation> default_table_orientations();
 
 struct RotaryTableProcedure {
   std::vector<TableOrientation> orientations = default_table_orientations();
   double lead_in_s = 5.0;   // at rest in the first orientation before its rest segment
-  // ~9 cycles of the 22.4 s servo schedule. 50 s (2 cycles) left the fit's G and C_g errors as
-  // the lab's largest gyro term (docs/results.md, "A longer rest on the rig").
+  // Where an orientation does not say otherwise: ~9 cycles of the 22.4 s servo schedule. 50 s
+  // (2 cycles) left the fit's G errors as the lab's largest gyro term (docs/results.md, "A
+  // longer rest on the rig").
   double rest_s = 200.0;
   double swing_rate_radps = 0.52359877559829887;      // 30 °/s, |table rate| while swinging
   double swing_amplitude_rad = 1.5707963267948966;    // 90°: the turning points are ±amplitude
@@ -37,6 +41,9 @@ struct RotaryTableProcedure {
   double turnaround_s = 0.3;
   double reorient_s = 10.0;  // smooth rotation from one orientation to the next
 };
+
+// How long the table rests in orientation k.
+double rest_duration_s(const RotaryTableProcedure& procedure, int orientation);
 
 // Throws std::invalid_argument for an unusable procedure (no orientations, non-positive rate,
 // amplitude, turnaround or reorient time, fewer than 2 legs, turnarounds too long for the legs).
