@@ -14,7 +14,13 @@ source cmake/install-missing.sh
 install_missing cmake/debian-packages.txt
 
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+if [[ "$mode" == run ]]; then
+  # Only the programs the main job runs, so that its first result comes before the test suite's
+  # ~480 test binaries would have been built.
+  cmake --build --preset release -j "$(nproc)" --target driftless driftless-calibrate driftless-recv driftless-report
+else
+  cmake --build --preset release -j "$(nproc)"
+fi
 if [[ "$mode" == test ]]; then
   ctest --preset release  # set -e: the fuzzers run only when every test passed
   exec bash cmake/fuzz.sh
