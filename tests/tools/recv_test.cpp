@@ -86,6 +86,30 @@ std::uint64_t summary_count(const std::string& text, const std::string& label) {
   return std::stoull(text.substr(at + label.size()));
 }
 
+// A receiver started after the unit: what it never saw is counted from the unit's sample_seq, which
+// starts at 0 at boot.
+TEST(ToolsRecv, AStreamJoinedLateSaysHowManySamplesCameBeforeIt) {
+  const fs::path dir = scratch_dir();
+  const SyntheticStream s = make_stream(1000, 3);
+  std::vector<std::uint8_t> bytes;
+  std::size_t raw_skipped = 0;
+  for (const EncodedFrame& f : s.frames) {
+    if (f.message_id == mav::msg::DriftlessRawSample::info.id && f.index_in_kind < 120) {
+      ++raw_skipped;
+      continue;
+    }
+    if (raw_skipped < 120) continue;  // everything before the 121st raw sample is lost
+    bytes.insert(bytes.end(), f.bytes.begin(), f.bytes.end());
+  }
+  const fs::path capture = dir / "late.bin";
+  std::ofstream(capture, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(capture) + " --out " + quoted(dir / "run"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::string summary = read_text(dir / "stdout.txt");
+  EXPECT_EQ(summary_count(summary, "raw samples before the first one"), 120u) << summary;
+  EXPECT_EQ(summary_count(summary, "raw samples missing (sample_seq)"), 0u) << summary;
+}
+
 TEST(ToolsRecv, CorruptedStreamKeepsEveryIntactFrameAndNoFalseOne) {
   const fs::path dir = scratch_dir();
   const SyntheticStream s = make_stream(2000, 7);

@@ -38,6 +38,7 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
   line(text, "MAVLink 1 frames skipped", stats.v1_frames);
   line(text, "bytes dropped", stats.bytes_dropped);
   line(text, "sequence gaps (frames lost)", stats.sequence_gaps);
+  if (counts.first_sample_seq) line(text, "raw samples before the first one", *counts.first_sample_seq);
   line(text, "raw samples missing (sample_seq)", counts.raw_sequence_gaps);
   line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
   line(text, "corrected rows without flags", counts.corrected_without_flags);

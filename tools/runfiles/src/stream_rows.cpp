@@ -33,6 +33,7 @@ void StreamRows::on_frame(const mav::Frame& frame) {
     if (last_sample_seq_ && raw->sample_seq > *last_sample_seq_ + 1) {
       counts_.raw_sequence_gaps += raw->sample_seq - *last_sample_seq_ - 1;
     }
+    if (!counts_.first_sample_seq) counts_.first_sample_seq = raw->sample_seq;
     last_sample_seq_ = raw->sample_seq;
     latest_sample_usec_ = raw->time_usec;
     sink_.raw(raw_row(*raw));

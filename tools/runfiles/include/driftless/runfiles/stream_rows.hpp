@@ -28,6 +28,9 @@ struct StreamRowCounts {
   std::uint64_t corrected_flags_from_status = 0;  // no matching raw sample: flags from DRIFTLESS_STATUS
   std::uint64_t corrected_without_flags = 0;      // neither a raw sample nor any status yet: flags 0
   std::uint64_t raw_sequence_gaps = 0;            // raw samples missing by sample_seq
+  // The first raw sample's sample_seq: the unit counts from 0 at boot, so this many samples were
+  // sent before the first one received (a receiver started late, or the stream's head was lost).
+  std::optional<std::uint32_t> first_sample_seq;
 };
 
 class StreamRows {
