@@ -65,6 +65,34 @@ typename BiasFilter<Scalar>::LandingColumns Estimator<Scalar>::landing_columns(
 }
 
 template <typename Scalar>
+void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Scalar>, kSensorCount>& gyro_b,
+                                                      const std::array<Mat3T<Scalar>, kSensorCount>& rotation) {
+  if (!config_.geometry.landing_from_gyro || !accel_.has_landing_angles()) return;
+  const Vec3T<Scalar> rate1 = gyro_b[0] - rotation[0] * gyro_.bias(0);
+  const Vec3T<Scalar> rate2 = gyro_b[1] - rotation[1] * gyro_.bias(1);
+  const Vec3T<Scalar> omega_b = Scalar(0.5) * (rate1 + rate2);
+  typename BiasFilter<Scalar>::LandingColumns columns;
+  columns.col(0) = -config_.geometry.axis[0].template cast<Scalar>().cross(omega_b);
+  columns.col(1) = config_.geometry.axis[1].template cast<Scalar>().cross(omega_b);
+  // The residual's noise: both gyros' white noise and what the gyro biases are still unsure of.
+  Eigen::Matrix<Scalar, 3, 6> h;
+  h << rotation[0], -rotation[1];
+  Mat3T<Scalar> noise = h * gyro_.covariance() * h.transpose();
+  // Only once ω̂ is known better than one sample's noise (not at start-up, before the schedule has
+  // shown the filter each bias on its own, nor right after a shock), and only while the unit turns
+  // by more than 1 °/s across a servo axis: at the Earth rate the columns carry nothing.
+  constexpr Scalar kMinCrossRate_radps = Scalar(1.0 * 3.14159265358979323846 / 180.0);
+  const Scalar variance = gyro_.measurement_variance();
+  Eigen::Matrix<Scalar, 3, 6> h_rate;
+  h_rate << Scalar(0.5) * rotation[0], Scalar(0.5) * rotation[1];
+  if (!((h_rate * gyro_.covariance() * h_rate.transpose()).trace() < Scalar(3) * variance)) return;
+  if (!(noise.trace() < Scalar(3) * variance)) return;
+  if (columns.col(0).norm() < kMinCrossRate_radps && columns.col(1).norm() < kMinCrossRate_radps) return;
+  noise.diagonal().array() += variance;
+  accel_.observe_landing(rate1 - rate2, columns, noise);
+}
+
+template <typename Scalar>
 void Estimator<Scalar>::reset() {
   gyro_.reset();
   accel_.reset();
@@ -142,6 +170,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
   const bool watch_holds_out = watch_.holds_out(0) || watch_.holds_out(1);
   if (at_rest && !watch_holds_out) {
     out_.flags |= output_flags::filter_updated;
+    observe_landings_through_gyro(gyro_b, rotation);
     const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);
     const BiasUpdate a = accel_.update(accel_b[0] - accel_b[1], rotation[0], rotation[1], landing_columns(accel_b));
     if (!g.accepted) out_.flags |= output_flags::gyro_rejected;

@@ -142,6 +142,31 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
 }
 
 template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise) {
+  if constexpr (L) {
+    Jacobian h = Jacobian::Zero();
+    h.template rightCols<kSensorCount>() = columns;
+    const Eigen::Matrix<Scalar, kStates, 3> pht = p_ * h.transpose();
+    Mat3 s = h * pht + noise;
+    const Eigen::LLT<Mat3> s_llt(s);
+    if (s_llt.info() != Eigen::Success) return;
+    if (!(residual.dot(s_llt.solve(residual)) <= config_.gate_chi2)) return;
+    const Eigen::Matrix<Scalar, kStates, 3> gain = s_llt.solve(pht.transpose()).transpose();
+    x_.noalias() += gain * residual;
+    Covariance joseph = p_;
+    joseph.noalias() -= gain * pht.transpose();
+    const Eigen::Matrix<Scalar, kStates, 3> aht = joseph * h.transpose();
+    joseph.noalias() -= aht * gain.transpose();
+    joseph.noalias() += gain * noise * gain.transpose();
+    p_ = Scalar(0.5) * (joseph + joseph.transpose());
+  } else {
+    static_cast<void>(residual);
+    static_cast<void>(columns);
+    static_cast<void>(noise);
+  }
+}
+
+template <typename Scalar, bool T, bool L>
 typename FixedBiasFilter<Scalar, T, L>::BiasMap FixedBiasFilter<Scalar, T, L>::current_bias_map() const
   requires T
 {

@@ -59,6 +59,7 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
       r.number("landing_sigma_deg", landing_sigma_deg);
       e.geometry.landing_sigma_rad = landing_sigma_deg * std::numbers::pi / 180.0;
     }
+    r.boolean("landing_from_gyro", e.geometry.landing_from_gyro);
   });
   section("schedule", [&](TableReader& r) {
     r.number("dwell_s", e.schedule.dwell_s);

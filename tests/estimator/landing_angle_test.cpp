@@ -109,6 +109,27 @@ TEST(EstimatorLandingAngles, EachLandingIsFoundWithinItsSigma) {
   }
 }
 
+// Level, servo 1 turns about gravity, so its landing is invisible to the accelerometers; while the
+// unit rolls, the gyro difference carries it as δ1·(u1 × ω). With geometry.landing_from_gyro the
+// landing is found there, within its σ; without it, it stays at the prior.
+TEST(EstimatorLandingAngles, TheGyrosFindALandingTheAccelerometersCannotSeeWhileTheUnitTurns) {
+  for (const bool from_gyro : {false, true}) {
+    SyntheticUnit unit = unit_with_landings(kSpread, kSigma, false);
+    unit.body_rate = Eigen::Vector3d(0.08, -0.03, 0.02);  // ~5 °/s, mostly across servo 1's axis
+    unit.config.geometry.landing_from_gyro = from_gyro;
+    const RunResult r = run<double>(unit, 600.0);
+    ASSERT_GT(r.landings_checked, 400);
+    EXPECT_LE(r.landings_outside_3_sigma, r.landings_checked / 50)
+        << r.landings_outside_3_sigma << " of " << r.landings_checked << (from_gyro ? " from gyro" : "");
+    const std::array<double, 2> sigma = r.mean_sigma_rad();
+    if (from_gyro) {
+      EXPECT_LT(sigma[0], 0.75 * kSigma) << sigma[0] / kSigma;
+    } else {
+      EXPECT_GT(sigma[0], 0.9 * kSigma) << sigma[0] / kSigma;
+    }
+  }
+}
+
 TEST(EstimatorLandingAngles, RemoveMostOfWhatTheLandingsLeaveInTheAccelerometerOutput) {
   // ±0.2° per move is ±3.4 mg of gravity turned into the sensor that moved. What remains with the
   // estimates is the filter's own noise (~0.12 mg in these 20 s windows without any landing error)

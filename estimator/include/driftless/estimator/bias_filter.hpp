@@ -41,6 +41,10 @@ class BiasFilter {
     return visit([&](auto& f) { return f.update(difference, r1, r2, landing_columns); });
   }
   void renew_landing(int sensor) { visit([sensor](auto& f) { f.renew_landing(sensor); }); }
+  void observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise) {
+    visit([&](auto& f) { f.observe_landing(residual, columns, noise); });
+  }
+  Scalar measurement_variance() const { return visit([](const auto& f) { return f.measurement_variance(); }); }
 
   bool has_temperature_coefficients() const {
     return visit([](const auto& f) { return std::decay_t<decltype(f)>::kTemperatureCoefficients; });

@@ -100,6 +100,9 @@ class Estimator {
   // R_i at the commanded angle plus the estimated landing error.
   Mat3T<Scalar> to_body(int sensor, Scalar command_rad) const;
   typename BiasFilter<Scalar>::LandingColumns landing_columns(const std::array<Vec3T<Scalar>, kSensorCount>& accel_b) const;
+  // The gyro difference, biases removed, as a measurement of the landings (geometry.landing_from_gyro).
+  void observe_landings_through_gyro(const std::array<Vec3T<Scalar>, kSensorCount>& gyro_b,
+                                     const std::array<Mat3T<Scalar>, kSensorCount>& rotation);
 
   bool has_previous_ = false;
   double previous_t_s_ = 0.0;

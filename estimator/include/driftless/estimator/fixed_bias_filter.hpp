@@ -65,6 +65,11 @@ class FixedBiasFilter {
                     const LandingColumns& landing_columns = LandingColumns::Zero());
   // Servo `sensor` was commanded to move: wherever it lands is new (does nothing without landing angles).
   void renew_landing(int sensor);
+  // The landing errors seen through another quantity: residual = columns·(δ − δ̂) + n, n with
+  // covariance `noise`, the biases of this filter not in it (the gyro difference while the unit
+  // turns, for the accelerometer filter's landings). Does nothing without landing angles.
+  void observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise);
+  Scalar measurement_variance() const { return measurement_variance_; }
 
   // The current biases [b1 + k1ΔT1; b2 + k2ΔT2] and their covariance.
   Vec6 state() const;

@@ -36,6 +36,11 @@ struct Geometry {
   // What the calibration measured for each servo (Calibration::landing_sigma_rad); where present
   // it replaces landing_sigma_rad > 0 for that servo.
   std::array<std::optional<double>, kSensorCount> measured_landing_sigma_rad{};
+  // With landing estimates: the gyro difference also observes the landings while the unit turns,
+  // δ_i·(u_i × ω). The accelerometers cannot see a landing about the axis the specific force lies
+  // along (servo 1's in level flight), the gyros can when the rate is not along it (flight gyro
+  // 5.79 -> 5.28 °/h, docs/results.md, "Landings seen by the gyros").
+  bool landing_from_gyro = true;
 };
 
 // Rot(u, θ), the rotation by θ about the unit axis u (right-hand rule; no mounting: sensor_to_body
