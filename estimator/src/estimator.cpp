@@ -74,20 +74,22 @@ void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Sca
   typename BiasFilter<Scalar>::LandingColumns columns;
   columns.col(0) = -config_.geometry.axis[0].template cast<Scalar>().cross(omega_b);
   columns.col(1) = config_.geometry.axis[1].template cast<Scalar>().cross(omega_b);
-  // The residual's noise: both gyros' white noise and what the gyro biases are still unsure of.
-  Eigen::Matrix<Scalar, 3, 6> h;
-  h << rotation[0], -rotation[1];
-  Mat3T<Scalar> noise = h * gyro_.covariance() * h.transpose();
-  // Only once ω̂ is known better than one sample's noise (not at start-up, before the schedule has
-  // shown the filter each bias on its own, nor right after a shock), and only while the unit turns
-  // by more than 1 °/s across a servo axis: at the Earth rate the columns carry nothing.
+  // Only while the unit turns by more than 1 °/s across a servo axis (at the Earth rate the
+  // columns carry nothing), and only once ω̂ is known better than one sample's noise (not at
+  // start-up, before the schedule has shown the filter each bias on its own, nor right after a
+  // shock). The cheap test first: most samples of most runs stop there.
   constexpr Scalar kMinCrossRate_radps = Scalar(1.0 * 3.14159265358979323846 / 180.0);
+  if (columns.col(0).norm() < kMinCrossRate_radps && columns.col(1).norm() < kMinCrossRate_radps) return;
+  const Mat6T<Scalar> p_gyro = gyro_.covariance();
   const Scalar variance = gyro_.measurement_variance();
   Eigen::Matrix<Scalar, 3, 6> h_rate;
   h_rate << Scalar(0.5) * rotation[0], Scalar(0.5) * rotation[1];
-  if (!((h_rate * gyro_.covariance() * h_rate.transpose()).trace() < Scalar(3) * variance)) return;
+  if (!((h_rate * p_gyro * h_rate.transpose()).trace() < Scalar(3) * variance)) return;
+  // The residual's noise: both gyros' white noise and what the gyro biases are still unsure of.
+  Eigen::Matrix<Scalar, 3, 6> h;
+  h << rotation[0], -rotation[1];
+  Mat3T<Scalar> noise = h * p_gyro * h.transpose();
   if (!(noise.trace() < Scalar(3) * variance)) return;
-  if (columns.col(0).norm() < kMinCrossRate_radps && columns.col(1).norm() < kMinCrossRate_radps) return;
   noise.diagonal().array() += variance;
   accel_.observe_landing(rate1 - rate2, columns, noise);
 }
