@@ -149,22 +149,6 @@ TEST(ToolsRecv, CorruptedStreamKeepsEveryIntactFrameAndNoFalseOne) {
   EXPECT_NE(summary.find("HIGHRES_IMU"), std::string::npos);
 }
 
-std::vector<std::uint8_t> tlog_bytes(const SyntheticStream& s, std::vector<std::size_t>* record_offsets = nullptr) {
-  std::ostringstream out;
-  mav::TlogWriter writer(out);
-  std::uint64_t stamp = 1'700'000'000'000'000ULL;
-  for (const EncodedFrame& f : s.frames) {
-    if (record_offsets != nullptr) record_offsets->push_back(static_cast<std::size_t>(out.tellp()));
-    writer.write(stamp += 2500, f.bytes);
-  }
-  const std::string text = out.str();
-  return {text.begin(), text.end()};
-}
-
-void write_bytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
-
 TEST(ToolsRecv, TruncatedTlogGivesEveryCompleteRecordAndSaysWhere) {
   const fs::path dir = scratch_dir();
   const SyntheticStream s = make_stream(400, 3);

@@ -22,6 +22,7 @@
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
+#include "driftless/recording/tlog.hpp"
 
 namespace driftless::tools_test {
 
@@ -193,6 +194,23 @@ inline SyntheticStream make_stream(std::size_t samples, std::uint64_t seed = 1) 
     }
   }
   return s;
+}
+
+// The stream as a tlog, records 2.5 ms apart; `record_offsets` gets where each record starts.
+inline std::vector<std::uint8_t> tlog_bytes(const SyntheticStream& s, std::vector<std::size_t>* record_offsets = nullptr) {
+  std::ostringstream out;
+  mav::TlogWriter writer(out);
+  std::uint64_t stamp = 1'700'000'000'000'000ULL;
+  for (const EncodedFrame& f : s.frames) {
+    if (record_offsets != nullptr) record_offsets->push_back(static_cast<std::size_t>(out.tellp()));
+    writer.write(stamp += 2500, f.bytes);
+  }
+  const std::string text = out.str();
+  return {text.begin(), text.end()};
+}
+
+inline void write_bytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace driftless::tools_test

@@ -1,6 +1,7 @@
 // driftless-recv: watch the unit's MAVLink stream live and record it as a run folder (CSV) and/or
-// a tlog. Exit status: 0 success, 1 bad input (no source, no frames), 2 bad command line,
-// 3 output could not be written.
+// a tlog, and with --serve show it live in a browser. Exit status: 0 success, 1 bad input (no
+// source, no frames, the --serve address cannot be bound), 2 bad command line, 3 output could not
+// be written.
 #include <sys/stat.h>
 
 #include <chrono>
@@ -14,10 +15,14 @@
 #include "driftless/cli/number_checks.hpp"
 #include "driftless/csv/csv_error.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
+#include "live_feed.hpp"
+#include "live_view.hpp"
 #include "port_receiver.hpp"
 #include "receive_summary.hpp"
+#include "reception_view.hpp"
 #include "run_recorder.hpp"
-#include "status_line.hpp"
+#include "serve_address.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -33,6 +38,7 @@ struct Settings {
   std::string tlog;
   double duration_s = 0.0;
   double idle_timeout_s = 5.0;
+  std::optional<recv::ServeAddress> serve;
 };
 
 bool is_port(const std::string& path) {
@@ -57,10 +63,21 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("--idle-timeout", s.idle_timeout_s, "stop when the port is silent this many seconds (0: never)")
       ->check(cli::non_negative_number())
       ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--serve",
+         [&s](const std::string& text) {
+           std::string error;
+           s.serve = recv::parse_serve_address(text, error);
+           if (!s.serve) throw CLI::ValidationError("--serve", error);
+         },
+         "show the stream live in a browser at http://ADDR:PORT/ (ADDR 127.0.0.1 when left out; PORT 0: any free "
+         "port; the URL is printed); with a file as SOURCE the page keeps its final state until Ctrl-C")
+      ->type_name("[ADDR:]PORT");
   app.footer(
       "Examples:\n"
       "  driftless-recv /dev/ttyUSB0 --baud 921600 --out run1 --tlog run1/stream.tlog   (Ctrl-C to stop)\n"
       "  driftless-recv run1/stream.tlog --out run1-again\n"
+      "  driftless-recv /dev/ttyUSB0 --serve 8080 --out run2   (then open http://127.0.0.1:8080/)\n"
       "The live status line (stderr, terminals only) shows frame rate, CRC errors, sequence gaps, unit time,\n"
       "notable output flags, the calibration, the largest bias sigma and the current bias estimates in deg/h\n"
       "and mg; a summary of everything dropped is printed at the end.");
@@ -89,22 +106,22 @@ struct Reception {
   std::vector<std::string> warnings;
 };
 
-Reception receive_from_port(const Settings& s, recv::RunRecorder& recorder, recv::StatusLine& status) {
+Reception receive_from_port(const Settings& s, recv::RunRecorder& recorder, recv::ReceptionView& view) {
   recv::PortOptions port{s.source, s.baud, s.duration_s, s.idle_timeout_s};
-  recv::PortResult r = recv::receive_from_port(port, recorder, status);
+  recv::PortResult r = recv::receive_from_port(port, recorder, view);
   if (r.error) {
-    status.close();
+    view.close();
     throw cli::Stop{cli::kBadInput, *r.error};
   }
   return {r.stats, r.end_reason, {}};
 }
 
-Reception receive_from_file(const Settings& s, recv::RunRecorder& recorder, recv::StatusLine& status) {
+Reception receive_from_file(const Settings& s, recv::RunRecorder& recorder, recv::ReceptionView& view) {
   mav::ParserStats running{};
   const run::RecordingRead r = run::read_recording(s.source, [&](const mav::Frame& frame, std::uint64_t stamp_us) {
     recorder.on_frame(frame, stamp_us != 0 ? stamp_us : unix_time_us());
     ++running.frames_ok;
-    status.update(running, recorder.rows());
+    view.update(running, recorder.rows());
   });
   return {r.stats,
           std::string("end of ") + (r.format == run::RecordingFormat::tlog ? "tlog (" + std::to_string(r.records) + " records)"
@@ -113,19 +130,20 @@ Reception receive_from_file(const Settings& s, recv::RunRecorder& recorder, recv
 }
 
 // Receives the whole stream into the recorder; a write failure is bad output, a read failure bad input.
-Reception receive(const Settings& s, recv::RunRecorder& recorder) {
-  recv::StatusLine status;
+Reception receive(const Settings& s, recv::RunRecorder& recorder, recv::LiveFeed* live) {
+  recv::ReceptionView view(live);
   try {
-    Reception r = is_port(s.source) ? receive_from_port(s, recorder, status) : receive_from_file(s, recorder, status);
-    status.update(r.stats, recorder.rows(), true);
-    status.close();
+    Reception r = is_port(s.source) ? receive_from_port(s, recorder, view) : receive_from_file(s, recorder, view);
     recorder.finish();
+    view.update(r.stats, recorder.rows(), true);
+    view.close();
+    if (live != nullptr) live->end(r.end_reason);
     return r;
   } catch (const csv::CsvError& e) {
-    status.close();
+    view.close();
     throw cli::Stop{cli::kBadOutput, e.what()};
   } catch (const std::runtime_error& e) {
-    status.close();
+    view.close();
     throw cli::Stop{cli::kBadInput, e.what()};
   }
 }
@@ -143,9 +161,28 @@ int report_reception(const Settings& s, const Reception& r, const recv::RunRecor
 int receive_stream(const Settings& s) {
   check_source(s);
   std::optional<recv::RunRecorder> recorder;
+  if (!s.serve) {
+    open_outputs(s, recorder);
+    return report_reception(s, receive(s, *recorder, nullptr), *recorder);
+  }
+
+  recv::LiveFeed feed(s.source);
+  // Listening first: an address that cannot be bound leaves no empty output files behind.
+  const std::unique_ptr<recv::LiveView> view = recv::start_live_view(feed, *s.serve);
   open_outputs(s, recorder);
-  const Reception reception = receive(s, *recorder);
-  return report_reception(s, reception, *recorder);
+  recorder->also_send_rows_to(&feed);
+  recv::install_stop_handlers();
+  std::printf("driftless-recv: live view at %s\n", view->url().c_str());
+  std::fflush(stdout);  // a script waiting for the URL reads it now, not at exit
+  const Reception reception = receive(s, *recorder, &feed);
+  const int status = report_reception(s, reception, *recorder);
+  if (!is_port(s.source) && !recv::stop_requested()) {
+    std::printf("driftless-recv: the live view keeps the final state at %s until Ctrl-C\n", view->url().c_str());
+    std::fflush(stdout);
+    recv::wait_for_stop_signal();
+  }
+  view->stop();
+  return status;
 }
 
 }  // namespace

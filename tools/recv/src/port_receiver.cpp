@@ -2,25 +2,13 @@
 
 #include <array>
 #include <chrono>
-#include <csignal>
 #include <thread>
 
 #include "driftless/hal/posix/serial_port.hpp"
+#include "stop_signal.hpp"
 
 namespace driftless::recv {
 namespace {
-
-volatile std::sig_atomic_t g_stop_signal = 0;
-
-extern "C" void on_stop_signal(int signal) { g_stop_signal = signal; }
-
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 std::uint64_t unix_time_us() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
@@ -35,7 +23,7 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, StatusLine& status) {
+PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view) {
   PortResult result;
   std::string error;
   const auto port = hal::posix::SerialPort::open_device(options.device, options.baud, error);
@@ -53,8 +41,8 @@ PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, 
   std::array<std::uint8_t, 4096> buffer{};
   bool any_byte = false;
   while (true) {
-    if (g_stop_signal != 0) {
-      result.end_reason = g_stop_signal == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)";
+    if (const auto stop = stop_requested()) {
+      result.end_reason = *stop;
       break;
     }
     const Clock::time_point now = Clock::now();
@@ -73,7 +61,7 @@ PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, 
       any_byte = true;
       last_byte = now;
       parser.feed(std::span<const std::uint8_t>(buffer.data(), r.bytes), deliver);
-      status.update(parser.stats(), recorder.rows());
+      view.update(parser.stats(), recorder.rows());
     } else if (r.status == hal::StreamResult::Status::closed) {
       result.end_reason = "the port closed (the other side hung up)";
       break;
@@ -84,7 +72,7 @@ PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, 
       // Non-blocking port without a readiness hook: a short sleep keeps the CPU idle while a
       // 921600-baud stream (92 bytes/ms) still fits the 4 KiB buffer between reads.
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      status.update(parser.stats(), recorder.rows());
+      view.update(parser.stats(), recorder.rows());
     }
   }
   parser.finish(deliver);

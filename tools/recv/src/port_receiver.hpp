@@ -6,7 +6,7 @@
 
 #include "driftless/mavlink/parser.hpp"
 #include "run_recorder.hpp"
-#include "status_line.hpp"
+#include "reception_view.hpp"
 
 namespace driftless::recv {
 
@@ -23,6 +23,6 @@ struct PortResult {
   std::optional<std::string> error;  // the port could not be opened or failed
 };
 
-PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, StatusLine& status);
+PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view);
 
 }  // namespace driftless::recv

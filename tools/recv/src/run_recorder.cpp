@@ -31,12 +31,15 @@ void RunRecorder::on_frame(const mav::Frame& frame, std::uint64_t timestamp_us) 
 
 void RunRecorder::corrected(const run::CorrectedRow& row) {
   if (corrected_) corrected_->write(row);
+  if (also_ != nullptr) also_->corrected(row);
 }
 void RunRecorder::bias(const run::BiasRow& row) {
   if (bias_) bias_->write(row);
+  if (also_ != nullptr) also_->bias(row);
 }
 void RunRecorder::raw(const run::RawRow& row) {
   if (raw_) raw_->write(row);
+  if (also_ != nullptr) also_->raw(row);
 }
 
 void RunRecorder::finish() {

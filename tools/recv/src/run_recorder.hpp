@@ -22,6 +22,8 @@ class RunRecorder final : public run::RowSink {
 
   // One decoded frame, stamped for the tlog (µs since the Unix epoch).
   void on_frame(const mav::Frame& frame, std::uint64_t timestamp_us);
+  // Every row written is also handed to `sink` (the live view's feed); nullptr: none.
+  void also_send_rows_to(run::RowSink* sink) { also_ = sink; }
   // Flushes and closes everything; throws when a write failed.
   void finish();
 
@@ -42,6 +44,7 @@ class RunRecorder final : public run::RowSink {
   std::ofstream tlog_stream_;
   std::unique_ptr<mav::TlogWriter> tlog_;
   bool tlog_failed_ = false;
+  run::RowSink* also_ = nullptr;
   run::StreamRows rows_{*this};
 };
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <utility>
 
-#include "driftless/estimator/estimator.hpp"
+#include "output_flag_names.hpp"
 
 namespace driftless::recv {
 namespace {
@@ -35,24 +35,6 @@ double largest(const run::PerSensor3& v) {
   return m;
 }
 
-// The output flags a person watching should notice, by name; "ok" when none is set.
-std::string flag_names(std::uint16_t flags) {
-  namespace f = est::output_flags;
-  constexpr std::array<std::pair<std::uint16_t, const char*>, 6> kNotable{{{f::degraded, "DEGRADED"},
-                                                                           {f::servo_fault, "SERVO-FAULT"},
-                                                                           {f::timing_anomaly, "TIMING"},
-                                                                           {f::gyro_rejected, "gyro-rejected"},
-                                                                           {f::accel_rejected, "accel-rejected"},
-                                                                           {f::filter_recovered, "recovered"}}};
-  std::string out;
-  for (const auto& [bit, name] : kNotable) {
-    if ((flags & bit) == 0) continue;
-    if (!out.empty()) out += ",";
-    out += name;
-  }
-  return out.empty() ? "ok" : out;
-}
-
 }  // namespace
 
 std::string status_text(double frames_per_s, const mav::ParserStats& stats, const run::StreamRows& rows) {
@@ -67,7 +49,7 @@ std::string status_text(double frames_per_s, const mav::ParserStats& stats, cons
     text += t;
   }
   if (const auto& status = rows.latest_status()) {
-    text += "  flags " + flag_names(status->output_flags);
+    text += "  flags " + notable_flag_names(status->output_flags);
     char cal[32];
     if (status->calibration_id == 0) {
       std::snprintf(cal, sizeof cal, "  uncalibrated");
