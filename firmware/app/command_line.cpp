@@ -14,7 +14,7 @@ void describe_command_line(CLI::App& cli, Options& o) {
       "  driftless --scenario calibration-rig --uncalibrated --record cal.tlog   # then driftless-calibrate cal.tlog\n"
       "  driftless --scenario lab --calibration calibration.toml\n"
       "  driftless --scenario lab --uncalibrated --duration 60 --fault servo_stall@20:10:2 --fault stuck_data@30\n"
-      "  driftless --serial pty          # then: driftless-recv /dev/pts/N --out run/\n"
+      "  driftless --serial pty --uncalibrated   # then: driftless-recv /dev/pts/N --out run/\n"
       "  driftless --hal linux --config /etc/driftless/driftless.toml --serial /dev/ttyS0");
   cli.add_option("--hal", o.hal, "sim (default), linux (i2c-dev, libgpiod, sysfs PWM) or mcp2221 (USB bridge)")
       ->check(CLI::IsMember({"sim", "linux", "mcp2221"}));

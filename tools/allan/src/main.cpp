@@ -266,7 +266,8 @@ void describe_command_line(CLI::App& app, Settings& settings) {
   app.add_flag("--no-plot", settings.no_plot, "write the CSV files only (no gnuplot needed)");
   app.footer(
       "Example:\n"
-      "  driftless-allan raw.csv corrected.csv --columns gyro_x,gyro_y,gyro_z --from-s 60 --out allan_out\n"
+      "  driftless-allan run1/corrected.csv --columns gyro_x,gyro_y,gyro_z --from-s 60 --out allan_out\n"
+      "  driftless-allan run1/corrected.csv run2/corrected.csv --columns gyro_z --from-s 60 --out compare\n"
       "  driftless-allan mpu.csv --columns gyro_x_dps,acc_x_g --scale deg,g --rate 99.317\n"
       "Exit status: 0 success, 1 bad input, 2 bad command line, 3 plot not produced (CSVs written).");
 }

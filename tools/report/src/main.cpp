@@ -60,7 +60,7 @@ void describe_command_line(CLI::App& app, Settings& s) {
       ->capture_default_str();
   app.footer(
       "Example:\n"
-      "  driftless --scenario thermal --duration 600 --serial none --record sim.tlog --truth truth.csv\n"
+      "  driftless --scenario thermal --duration 600 --uncalibrated --serial none --record sim.tlog --truth truth.csv\n"
       "  driftless-recv sim.tlog --out run1\n"
       "  driftless-report run1 --truth truth.csv --coast-start 300 --coast-s 240\n"
       "Writes gyro_lowpass.png (paper Fig. 4), allan.png (Fig. 5), bias_estimates.png, bias_error.png (with truth),\n"
