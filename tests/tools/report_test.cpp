@@ -127,6 +127,58 @@ TEST(ToolsReport, RawGyrosAreDeRotatedWithTheCalibrationGiven) {
   EXPECT_NE(read_text(dir / "stderr.txt").find("broken.toml"), std::string::npos) << read_text(dir / "stderr.txt");
 }
 
+// Whether the unit ran calibrated, and with which calibration, is what the unit said (status.csv);
+// a report given another calibration says so; a run folder without status.csv says it cannot know.
+TEST(ToolsReport, TheSummarySaysWhetherAndWithWhichCalibrationTheUnitRan) {
+  const fs::path dir = scratch_dir();
+  const fs::path run_dir = make_run(dir);
+  ASSERT_TRUE(fs::exists(run_dir / "status.csv"));
+  const auto report = [&](const std::string& extra) {
+    EXPECT_EQ(run_tool(DRIFTLESS_REPORT_EXE " " + quoted(run_dir) + " --out " + quoted(dir / "report") + extra, dir), 0)
+        << read_text(dir / "stderr.txt");
+    return read_text(dir / "report" / "summary.md");
+  };
+  std::string md = report("");
+  EXPECT_NE(md.find("| the unit ran | uncalibrated (the unit's DRIFTLESS_STATUS, "), std::string::npos) << md;
+  EXPECT_NE(md.find("| raw gyros de-rotated with | uncalibrated"), std::string::npos) << md;
+
+  std::string error;
+  const fw::CalibrationFile calibration = test_calibration();
+  ASSERT_TRUE(fw::write_calibration_file((dir / "cal.toml").string(), calibration, error)) << error;
+  md = report(" --calibration " + quoted(dir / "cal.toml"));
+  EXPECT_NE(md.find("**not the calibration this report was given (" + fw::format_calibration_id(calibration.calibration.id) +
+                    ")**"),
+            std::string::npos)
+      << md;
+
+  // The unit's own id, as a calibrated unit sends it: the summary names it.
+  std::string status = read_text(run_dir / "status.csv");
+  std::string rewritten;
+  std::istringstream lines(status);
+  for (std::string line; std::getline(lines, line);) {
+    if (rewritten.empty()) {
+      rewritten = line + "\n";
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    cells[3] = std::to_string(calibration.calibration.id);
+    for (std::size_t k = 0; k < cells.size(); ++k) rewritten += (k == 0 ? "" : ",") + cells[k];
+    rewritten += "\n";
+  }
+  std::ofstream(run_dir / "status.csv") << rewritten;
+  md = report(" --calibration " + quoted(dir / "cal.toml"));
+  EXPECT_NE(md.find("| the unit ran | calibrated, calibration " + fw::format_calibration_id(calibration.calibration.id) + " ("),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("not the calibration"), std::string::npos) << md;
+
+  fs::remove(run_dir / "status.csv");
+  md = report("");
+  EXPECT_NE(md.find("| the unit ran | not known from this run folder (no status.csv"), std::string::npos) << md;
+}
+
 TEST(ToolsReport, MissingRunFileIsAnErrorNamingIt) {
   const fs::path dir = scratch_dir();
   fs::create_directories(dir / "empty");

@@ -35,6 +35,11 @@ TEST(ToolsRunfiles, HeadersAreExactlyTheSpecifiedColumns) {
             "sbg2_y,sbg2_z,sba1_x,sba1_y,sba1_z,sba2_x,sba2_y,sba2_z");
   EXPECT_EQ(first_line(dir / "r.csv"),
             "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2");
+  { run::StatusWriter(dir / "s.csv").close(); }
+  EXPECT_EQ(first_line(dir / "s.csv"),
+            "t_s,schedule_state,output_flags,calibration_id,rotation_enabled,servos_held_out,gyro_updates,accel_updates,"
+            "gyro_rejected,accel_rejected,pairing_drops,tx_frames_dropped,i2c_errors1,i2c_errors2,sensor_resets1,"
+            "sensor_resets2");
   // truth.csv: the 23 columns of old files, then the filters' truth at the end.
   { run::TruthWriter(dir / "t.csv").close(); }
   EXPECT_EQ(first_line(dir / "t.csv"),
@@ -125,6 +130,35 @@ TEST(ToolsRunfiles, RowsReadBackBitExact) {
   EXPECT_EQ(bias.back().gyro_sigma_radps, run::bias_row(s.bias.back()).gyro_sigma_radps);
   // A µs stamp becomes seconds that read back to the very double time_usec / 1e6.
   EXPECT_EQ(raw[17].t_s, static_cast<double>(s.raw[17].time_usec) / 1e6);
+
+  // status.csv: every field of DRIFTLESS_STATUS it carries, whole numbers up to 32 bits.
+  mav::msg::DriftlessStatus m = s.status.back();
+  m.calibration_id = 0xfedcba98u;
+  m.schedule_state = 3;
+  m.rotation_enabled = 1;
+  m.servos_held_out = 2;
+  m.gyro_updates = 4000000000u;
+  m.i2c_errors = {7, 8};
+  m.sensor_resets = {1, 0};
+  m.tx_frames_dropped = 12;
+  {
+    run::StatusWriter status(dir / "status.csv");
+    status.write(run::status_row(m));
+    status.close();
+  }
+  const auto status = run::read_status_file(dir / "status.csv");
+  ASSERT_EQ(status.size(), 1u);
+  const run::StatusRow expected = run::status_row(m);
+  EXPECT_EQ(status[0].t_s, expected.t_s);
+  EXPECT_EQ(status[0].calibration_id, 0xfedcba98u);
+  EXPECT_EQ(status[0].schedule_state, 3);
+  EXPECT_TRUE(status[0].rotation_enabled);
+  EXPECT_EQ(status[0].servos_held_out, 2);
+  EXPECT_EQ(status[0].gyro_updates, 4000000000u);
+  EXPECT_EQ(status[0].output_flags, m.output_flags);
+  EXPECT_EQ(status[0].i2c_errors, (std::array<std::uint32_t, 2>{7, 8}));
+  EXPECT_EQ(status[0].sensor_resets, (std::array<std::uint32_t, 2>{1, 0}));
+  EXPECT_EQ(status[0].tx_frames_dropped, 12u);
 }
 
 class CollectingSink final : public run::RowSink {

@@ -50,6 +50,14 @@ const std::vector<std::string>& truth_columns() {
   return columns;
 }
 
+const std::vector<std::string>& status_columns() {
+  static const std::vector<std::string> columns{
+      "t_s",           "schedule_state", "output_flags",  "calibration_id", "rotation_enabled", "servos_held_out",
+      "gyro_updates",  "accel_updates",  "gyro_rejected", "accel_rejected", "pairing_drops",    "tx_frames_dropped",
+      "i2c_errors1",   "i2c_errors2",    "sensor_resets1", "sensor_resets2"};
+  return columns;
+}
+
 const std::vector<std::string>& truth_filter_bias_columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c;

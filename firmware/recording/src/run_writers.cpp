@@ -48,6 +48,25 @@ void RawWriter::write(const RawRow& row) {
   ++rows_;
 }
 
+StatusWriter::StatusWriter(const std::filesystem::path& path) : csv_(path, status_columns()) {}
+
+void StatusWriter::write(const StatusRow& row) {
+  std::vector<csv::Cell> cells{row.t_s};
+  for (const long long whole :
+       {static_cast<long long>(row.schedule_state), static_cast<long long>(row.output_flags),
+        static_cast<long long>(row.calibration_id), static_cast<long long>(row.rotation_enabled ? 1 : 0),
+        static_cast<long long>(row.servos_held_out), static_cast<long long>(row.gyro_updates),
+        static_cast<long long>(row.accel_updates), static_cast<long long>(row.gyro_rejected_updates),
+        static_cast<long long>(row.accel_rejected_updates), static_cast<long long>(row.pairing_drops),
+        static_cast<long long>(row.tx_frames_dropped), static_cast<long long>(row.i2c_errors[0]),
+        static_cast<long long>(row.i2c_errors[1]), static_cast<long long>(row.sensor_resets[0]),
+        static_cast<long long>(row.sensor_resets[1])}) {
+    cells.emplace_back(whole);
+  }
+  csv_.write_row(cells);
+  ++rows_;
+}
+
 TruthWriter::TruthWriter(const std::filesystem::path& path) : csv_(path, truth_columns()) {}
 
 void TruthWriter::write(const TruthRow& row) {

@@ -56,7 +56,7 @@ void describe_command_line(CLI::App& app, Settings& s) {
                                      "(.tlog, or a raw byte capture)")
       ->required();
   app.add_option("--baud", s.baud, "baud rate of a serial port")->capture_default_str();
-  app.add_option("--out", s.out_dir, "folder for corrected.csv, bias.csv and raw.csv");
+  app.add_option("--out", s.out_dir, "folder for corrected.csv, bias.csv, raw.csv and status.csv");
   app.add_option("--tlog", s.tlog, "also write every frame to this tlog");
   app.add_option("--duration", s.duration_s, "stop after this many seconds of wall time (port; 0: no limit)")
       ->check(cli::non_negative_number());

@@ -16,6 +16,7 @@ RunRecorder::RunRecorder(const std::optional<std::filesystem::path>& out_dir,
     corrected_ = std::make_unique<run::CorrectedWriter>(*out_dir_ / run::kCorrectedFile);
     bias_ = std::make_unique<run::BiasWriter>(*out_dir_ / run::kBiasFile);
     raw_ = std::make_unique<run::RawWriter>(*out_dir_ / run::kRawFile);
+    status_ = std::make_unique<run::StatusWriter>(*out_dir_ / run::kStatusFile);
   }
   if (tlog_path_) {
     tlog_stream_.open(*tlog_path_, std::ios::binary | std::ios::trunc);
@@ -41,12 +42,17 @@ void RunRecorder::raw(const run::RawRow& row) {
   if (raw_) raw_->write(row);
   if (also_ != nullptr) also_->raw(row);
 }
+void RunRecorder::status(const run::StatusRow& row) {
+  if (status_) status_->write(row);
+  if (also_ != nullptr) also_->status(row);
+}
 
 void RunRecorder::finish() {
   rows_.finish();
   if (corrected_) corrected_->close();
   if (bias_) bias_->close();
   if (raw_) raw_->close();
+  if (status_) status_->close();
   if (tlog_) {
     tlog_stream_.close();
     if (tlog_failed_ || tlog_stream_.fail()) {
@@ -64,6 +70,7 @@ std::string RunRecorder::written_text() const {
     line(*out_dir_ / run::kCorrectedFile, corrected_->rows(), "rows");
     line(*out_dir_ / run::kBiasFile, bias_->rows(), "rows");
     line(*out_dir_ / run::kRawFile, raw_->rows(), "rows");
+    line(*out_dir_ / run::kStatusFile, status_->rows(), "rows");
   }
   if (tlog_) line(*tlog_path_, static_cast<std::size_t>(tlog_->records_written()), "records");
   if (text.empty()) text = "  nothing (give --out DIR and/or --tlog FILE to record)\n";

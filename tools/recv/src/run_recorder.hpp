@@ -34,6 +34,7 @@ class RunRecorder final : public run::RowSink {
   void corrected(const run::CorrectedRow& row) override;
   void bias(const run::BiasRow& row) override;
   void raw(const run::RawRow& row) override;
+  void status(const run::StatusRow& row) override;
 
  private:
   std::optional<std::filesystem::path> out_dir_;
@@ -41,6 +42,7 @@ class RunRecorder final : public run::RowSink {
   std::unique_ptr<run::CorrectedWriter> corrected_;
   std::unique_ptr<run::BiasWriter> bias_;
   std::unique_ptr<run::RawWriter> raw_;
+  std::unique_ptr<run::StatusWriter> status_;
   std::ofstream tlog_stream_;
   std::unique_ptr<mav::TlogWriter> tlog_;
   bool tlog_failed_ = false;

@@ -69,13 +69,14 @@ void describe_command_line(CLI::App& app, Settings& s) {
 
 // The unit's geometry for the raw-gyro panels: --config (or the built-in one) with the calibration
 // it names or --calibration. Only those panels need it, so a run is still reported without one.
-fw::UnitConfig geometry_config(const Settings& s) {
+fw::UnitConfig geometry_config(const Settings& s, report::ReportCalibration& given) {
   fw::UnitConfig config = cli::unit_config_or_stop(kProgram, s.config_file);
   const bool no_calibration_named = s.calibration_file.empty() && config.calibration.file.empty();
   const fw::CalibrationChoice calibration = fw::choose_calibration(config, s.calibration_file, no_calibration_named);
   for (const std::string& e : calibration.errors) cli::report(kProgram, e);
   if (!calibration.ok) throw cli::Stop{cli::kBadCommandLine, ""};
   std::printf("driftless-report: raw gyros de-rotated with the geometry of: %s\n", calibration.description.c_str());
+  given = {calibration.description, config.estimator.calibration_id};
   return config;
 }
 
@@ -157,9 +158,9 @@ std::vector<report::FigureOutcome> draw_figures(const report::RunData& run, cons
   return figures;
 }
 
-int write_summary(const report::RunData& run, const Analysis& a, const std::vector<report::FigureOutcome>& figures,
-                  const fs::path& out_dir) {
-  const std::string md = report::summary_markdown(run, a.corrected, a.allan, a.coast, figures);
+int write_summary(const report::RunData& run, const report::ReportCalibration& calibration, const Analysis& a,
+                  const std::vector<report::FigureOutcome>& figures, const fs::path& out_dir) {
+  const std::string md = report::summary_markdown(run, calibration, a.corrected, a.allan, a.coast, figures);
   const fs::path summary_path = out_dir / "summary.md";
   {
     std::ofstream out(summary_path);
@@ -177,13 +178,14 @@ int write_summary(const report::RunData& run, const Analysis& a, const std::vect
 }
 
 int report_run(const Settings& s) {
-  const fw::UnitConfig config = geometry_config(s);
+  report::ReportCalibration calibration;
+  const fw::UnitConfig config = geometry_config(s, calibration);
   const report::RunData run = load_run(s);
   const Windows windows = choose_windows(s, run);
   const fs::path out_dir = create_output_folder(s);
   const Analysis analysis = analyse(run, config.estimator.geometry, s, windows);
   const std::vector<report::FigureOutcome> figures = draw_figures(run, analysis, windows, out_dir);
-  return write_summary(run, analysis, figures, out_dir);
+  return write_summary(run, calibration, analysis, figures, out_dir);
 }
 
 }  // namespace

@@ -121,6 +121,8 @@ RunData load_run(const std::filesystem::path& dir, const std::optional<std::file
     data.notes.push_back(raw_path.string() + " is missing: the raw-gyro curves are left out");
   }
 
+  if (std::filesystem::exists(dir / run::kStatusFile)) data.status = run::read_status_file(dir / run::kStatusFile);
+
   std::optional<std::filesystem::path> truth_path = truth_file;
   if (!truth_path && std::filesystem::exists(dir / run::kTruthFile)) truth_path = dir / run::kTruthFile;
   if (truth_path) {

@@ -21,6 +21,9 @@ struct RunData {
   std::vector<std::uint16_t> raw_flags;
   std::vector<run::TruthRow> truth;
   std::optional<std::filesystem::path> truth_path;
+  // status.csv (driftless-recv writes it; replay and older runs have none): what the unit said
+  // of itself, its calibration id among it.
+  std::vector<run::StatusRow> status;
   std::vector<std::string> notes;  // what could not be done and why
 
   [[nodiscard]] bool has_truth() const { return !truth.empty(); }

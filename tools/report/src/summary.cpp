@@ -5,6 +5,7 @@
 
 #include "driftless/allan/sensor_kind.hpp"
 #include "driftless/estimator/estimator.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 #include "series.hpp"
 #include "units.hpp"
 
@@ -29,7 +30,29 @@ std::string arw(const std::vector<GyroAllan>& set, const std::string& label) {
   return "–";
 }
 
-void overview(std::string& md, const RunData& run) {
+// Whether the unit ran calibrated, and with which calibration: from its own DRIFTLESS_STATUS
+// (status.csv), which the report's --calibration can only claim.
+std::string unit_calibration(const RunData& run, const ReportCalibration& given) {
+  if (run.status.empty()) {
+    return "not known from this run folder (no status.csv: a run from driftless-replay or an older driftless-recv)";
+  }
+  std::vector<std::uint32_t> ids;
+  for (const run::StatusRow& row : run.status) {
+    if (ids.empty() || ids.back() != row.calibration_id) ids.push_back(row.calibration_id);
+  }
+  std::string text;
+  for (const std::uint32_t id : ids) {
+    if (!text.empty()) text += ", then ";
+    text += id == 0 ? std::string("uncalibrated") : "calibrated, calibration " + fw::format_calibration_id(id);
+  }
+  text += " (the unit's DRIFTLESS_STATUS, " + std::to_string(run.status.size()) + " rows of status.csv)";
+  if (ids.size() == 1 && given.id != 0 && ids.front() != given.id) {
+    text += "; **not the calibration this report was given (" + fw::format_calibration_id(given.id) + ")**";
+  }
+  return text;
+}
+
+void overview(std::string& md, const RunData& run, const ReportCalibration& calibration) {
   std::size_t updated = 0;
   for (const auto& r : run.corrected) updated += (r.flags & est::output_flags::filter_updated) != 0 ? 1 : 0;
   md += "| | |\n|---|---|\n";
@@ -39,7 +62,9 @@ void overview(std::string& md, const RunData& run) {
         std::to_string(run.bias.size()) + " bias rows |\n";
   md += "| filter updated on | " + fmt("%.1f", 100.0 * static_cast<double>(updated) / static_cast<double>(run.corrected.size())) +
         " % of samples (both sensors settled) |\n";
-  md += "| truth | " + (run.truth_path ? run.truth_path->string() : std::string("none")) + " |\n\n";
+  md += "| truth | " + (run.truth_path ? run.truth_path->string() : std::string("none")) + " |\n";
+  md += "| the unit ran | " + unit_calibration(run, calibration) + " |\n";
+  md += "| raw gyros de-rotated with | " + calibration.description + " |\n\n";
 }
 
 void residuals(std::string& md, const RunData& run, const CorrectedGyroSeries& c) {
@@ -125,10 +150,10 @@ void coasting(std::string& md, const CoastResult& coast, bool truth) {
 
 }  // namespace
 
-std::string summary_markdown(const RunData& run, const CorrectedGyroSeries& corrected, const AllanSet& allan,
-                             const CoastResult& coast, const std::vector<FigureOutcome>& figures) {
+std::string summary_markdown(const RunData& run, const ReportCalibration& calibration, const CorrectedGyroSeries& corrected,
+                             const AllanSet& allan, const CoastResult& coast, const std::vector<FigureOutcome>& figures) {
   std::string md = "# DriftLess run report: " + run.dir.string() + "\n\n";
-  overview(md, run);
+  overview(md, run, calibration);
   residuals(md, run, corrected);
   final_biases(md, run);
   noise(md, allan);

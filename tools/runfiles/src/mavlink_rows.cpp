@@ -16,6 +16,25 @@ Eigen::Vector3d to_vector(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
+StatusRow status_row(const mav::msg::DriftlessStatus& m) {
+  StatusRow row;
+  row.t_s = seconds_from_usec(m.time_usec);
+  row.schedule_state = m.schedule_state;
+  row.output_flags = m.output_flags;
+  row.calibration_id = m.calibration_id;
+  row.rotation_enabled = m.rotation_enabled != 0;
+  row.servos_held_out = m.servos_held_out;
+  row.gyro_updates = m.gyro_updates;
+  row.accel_updates = m.accel_updates;
+  row.gyro_rejected_updates = m.gyro_rejected_updates;
+  row.accel_rejected_updates = m.accel_rejected_updates;
+  row.pairing_drops = m.pairing_drops;
+  row.tx_frames_dropped = m.tx_frames_dropped;
+  row.i2c_errors = m.i2c_errors;
+  row.sensor_resets = m.sensor_resets;
+  return row;
+}
+
 RawRow raw_row(const mav::msg::DriftlessRawSample& m) {
   RawRow row;
   row.t_s = seconds_from_usec(m.time_usec);

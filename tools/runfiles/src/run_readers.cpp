@@ -133,6 +133,30 @@ std::vector<BiasRow> read_bias_file(const std::filesystem::path& path) {
   return rows;
 }
 
+std::vector<StatusRow> read_status_file(const std::filesystem::path& path) {
+  NumericRowReader reader(path, status_columns());
+  std::vector<double> v;
+  std::vector<StatusRow> rows;
+  constexpr long long kU32 = 0xFFFFFFFFLL;
+  while (reader.next(v)) {
+    StatusRow row;
+    row.t_s = v[0];
+    row.schedule_state = static_cast<std::uint8_t>(reader.whole_number(1, 0xFF));
+    row.output_flags = static_cast<std::uint16_t>(reader.whole_number(2, 0xFFFF));
+    row.calibration_id = static_cast<std::uint32_t>(reader.whole_number(3, kU32));
+    row.rotation_enabled = reader.whole_number(4, 1) == 1;
+    row.servos_held_out = static_cast<std::uint8_t>(reader.whole_number(5, 0xFF));
+    std::size_t k = 6;
+    for (std::uint32_t* counter : {&row.gyro_updates, &row.accel_updates, &row.gyro_rejected_updates,
+                                   &row.accel_rejected_updates, &row.pairing_drops, &row.tx_frames_dropped,
+                                   &row.i2c_errors[0], &row.i2c_errors[1], &row.sensor_resets[0], &row.sensor_resets[1]}) {
+      *counter = static_cast<std::uint32_t>(reader.whole_number(k++, kU32));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 std::vector<RawRow> read_raw_file(const std::filesystem::path& path) {
   RawReader reader(path);
   std::vector<RawRow> rows;

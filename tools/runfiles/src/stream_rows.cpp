@@ -42,6 +42,7 @@ void StreamRows::on_frame(const mav::Frame& frame) {
     sink_.bias(*latest_bias_);
   } else if (const auto status = mav::decode<mav::msg::DriftlessStatus>(frame)) {
     latest_status_ = *status;
+    sink_.status(status_row(*status));
   }
 }
 

@@ -3,6 +3,7 @@
 //   corrected.csv  the unit's combined, bias-corrected output in the body frame B;
 //   bias.csv       both sensors' bias estimates (each in its own frame S_i) and their one-sigma;
 //   raw.csv        both sensors' inputs to the estimator, enough to replay it;
+//   status.csv     the unit's DRIFTLESS_STATUS (1 Hz): schedule, flags, calibration id, counters;
 //   truth.csv      what the simulated unit really experienced (written by the firmware's --truth).
 #include <array>
 #include <cstdint>
@@ -38,6 +39,24 @@ struct RawRow {
   std::array<double, 2> temp_c{};
 };
 
+// One DRIFTLESS_STATUS, as driftless-recv receives it: what the unit says of itself.
+struct StatusRow {
+  double t_s = 0.0;
+  std::uint8_t schedule_state = 0;
+  std::uint16_t output_flags = 0;
+  std::uint32_t calibration_id = 0;  // 0: uncalibrated
+  bool rotation_enabled = false;
+  std::uint8_t servos_held_out = 0;  // bit 0 servo 1, bit 1 servo 2
+  std::uint32_t gyro_updates = 0;
+  std::uint32_t accel_updates = 0;
+  std::uint32_t gyro_rejected_updates = 0;
+  std::uint32_t accel_rejected_updates = 0;
+  std::uint32_t pairing_drops = 0;
+  std::uint32_t tx_frames_dropped = 0;
+  std::array<std::uint32_t, 2> i2c_errors{};
+  std::array<std::uint32_t, 2> sensor_resets{};
+};
+
 // The sensor that alone delivered this sample (the other's fields are NaN), or -1 for both.
 int single_sensor(const RawRow& row);
 
@@ -64,6 +83,7 @@ const std::vector<std::string>& corrected_columns();
 const std::vector<std::string>& bias_columns();
 const std::vector<std::string>& raw_columns();
 const std::vector<std::string>& truth_columns();
+const std::vector<std::string>& status_columns();
 // The last columns of truth.csv, TruthRow's filter_* fields; readers take files without them.
 const std::vector<std::string>& truth_filter_bias_columns();
 
@@ -72,6 +92,7 @@ inline constexpr const char* kCorrectedFile = "corrected.csv";
 inline constexpr const char* kBiasFile = "bias.csv";
 inline constexpr const char* kRawFile = "raw.csv";
 inline constexpr const char* kTruthFile = "truth.csv";
+inline constexpr const char* kStatusFile = "status.csv";
 
 // Seconds from a stream's microsecond stamp. Division by 1e6 is correctly rounded, so the
 // shortest text of the result parses back to this very double (and matches the firmware).

@@ -44,6 +44,18 @@ class RawWriter {
   std::size_t rows_ = 0;
 };
 
+class StatusWriter {
+ public:
+  explicit StatusWriter(const std::filesystem::path& path);
+  void write(const StatusRow& row);
+  void close() { csv_.close(); }
+  [[nodiscard]] std::size_t rows() const { return rows_; }
+
+ private:
+  csv::CsvWriter csv_;
+  std::size_t rows_ = 0;
+};
+
 class TruthWriter {
  public:
   explicit TruthWriter(const std::filesystem::path& path);

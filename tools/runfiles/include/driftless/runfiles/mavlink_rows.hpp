@@ -12,6 +12,7 @@ namespace driftless::run {
 
 [[nodiscard]] RawRow raw_row(const mav::msg::DriftlessRawSample& m);
 [[nodiscard]] BiasRow bias_row(const mav::msg::DriftlessBias& m);
+[[nodiscard]] StatusRow status_row(const mav::msg::DriftlessStatus& m);
 [[nodiscard]] CorrectedRow corrected_row(const mav::msg::HighresImu& m, std::uint16_t flags);
 
 [[nodiscard]] est::DualImuSample estimator_input(const RawRow& row);

@@ -78,5 +78,6 @@ std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path)
 std::vector<BiasRow> read_bias_file(const std::filesystem::path& path);
 std::vector<RawRow> read_raw_file(const std::filesystem::path& path);
 std::vector<TruthRow> read_truth_file(const std::filesystem::path& path);
+std::vector<StatusRow> read_status_file(const std::filesystem::path& path);
 
 }  // namespace driftless::run

@@ -21,6 +21,8 @@ class RowSink {
   virtual void corrected(const CorrectedRow& row) = 0;
   virtual void bias(const BiasRow& row) = 0;
   virtual void raw(const RawRow& row) = 0;
+  // Each DRIFTLESS_STATUS; a sink that keeps none ignores it.
+  virtual void status(const StatusRow& /*row*/) {}
 };
 
 struct StreamRowCounts {
