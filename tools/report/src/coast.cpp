@@ -102,8 +102,8 @@ CoastResult coast(const RunData& run, const CorrectedGyroSeries& corrected, cons
                                     }));
   for (std::size_t u = 0; u < 2 && !raw.t_s.empty(); ++u) {
     // The raw sensor's own error, as if that sensor alone were fixed in the body (S_i = B) with
-    // its turn-on bias calibrated out.
-    result.tracks.push_back(integrate(run, fmt::format("raw gyro {} (turn-on bias removed)", u + 1), raw.t_s,
+    // its turn-on bias calibrated out (in each servo position: raw_gyro_series).
+    result.tracks.push_back(integrate(run, fmt::format("raw gyro {}, fixed in the body, turn-on calibrated", u + 1), raw.t_s,
                                       result.from_s, result.to_s,
                                       [&raw, u](std::size_t k) -> std::optional<Eigen::Vector3d> {
                                         if (!raw.valid[u][k]) return std::nullopt;

@@ -55,7 +55,7 @@ std::string figure_gyro_lowpass(const CorrectedGyroSeries& corrected, const RawG
     script += "set multiplot layout 1,2\n";
     char title[256];
     std::snprintf(title, sizeof title,
-                  "Raw gyros, each in its own frame, %s\n(turn-on bias: mean of first %g s removed%s; flips cut out)", window,
+                  "Raw gyros as if fixed in the body, %s\n(turn-on bias: mean of the first %g s in each servo position removed%s; flips cut out)", window,
                   raw.turn_on_s, corrected.truth_removed ? "; true rate removed" : "");
     script += "set title " + gnuplot_title(title) + "\nplot ";
     for (std::size_t u = 0; u < 2; ++u) {

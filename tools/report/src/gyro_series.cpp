@@ -29,23 +29,27 @@ RawGyroSeries raw_gyro_series(const RunData& run, const est::Geometry& geometry,
       s.valid[u][k] = sensor_settled(run.raw_flags[k], i);
     }
   }
-  // Turn-on bias: the mean over the first turn_on_s of each sensor's settled samples.
+  // Turn-on bias per servo position: the mean over the first turn_on_s of the sensor's settled
+  // samples in that position.
+  const auto position = [&run](std::size_t k, std::size_t u) -> std::size_t { return run.raw[k].command_rad[u] >= 0.0 ? 1 : 0; };
   for (std::size_t u = 0; u < 2; ++u) {
-    double first = 0.0;
-    bool started = false;
-    std::array<double, 3> sum{};
-    std::size_t count = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!s.valid[u][k]) continue;
-      if (!started) first = s.t_s[k];
-      started = true;
-      if (s.t_s[k] > first + turn_on_s) break;
-      for (std::size_t a = 0; a < 3; ++a) sum[a] += s.rate_radps[u][a][k];
-      ++count;
+    for (std::size_t p = 0; p < 2; ++p) {
+      double first = 0.0;
+      bool started = false;
+      std::array<double, 3> sum{};
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!s.valid[u][k] || position(k, u) != p) continue;
+        if (!started) first = s.t_s[k];
+        started = true;
+        if (s.t_s[k] > first + turn_on_s) break;
+        for (std::size_t a = 0; a < 3; ++a) sum[a] += s.rate_radps[u][a][k];
+        ++count;
+      }
+      for (std::size_t a = 0; a < 3; ++a) s.turn_on_bias_radps[u][p][a] = count > 0 ? sum[a] / static_cast<double>(count) : 0.0;
     }
-    for (std::size_t a = 0; a < 3; ++a) {
-      s.turn_on_bias_radps[u][a] = count > 0 ? sum[a] / static_cast<double>(count) : 0.0;
-      for (double& x : s.rate_radps[u][a]) x -= s.turn_on_bias_radps[u][a];
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t a = 0; a < 3; ++a) s.rate_radps[u][a][k] -= s.turn_on_bias_radps[u][position(k, u)][a];
     }
   }
   return s;

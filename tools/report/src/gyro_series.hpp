@@ -1,9 +1,13 @@
 #pragma once
 // The gyro signals the figures compare, in rad/s:
 //   raw:       each sensor's own gyro in its frame S_i, with the true rate R_i(θ_i)ᵀω removed
-//              when truth is known (the paper removes Earth rate too) and its turn-on bias (the
-//              mean over the first turn_on_s of settled samples) removed, as in Figure 4; only
-//              samples where that sensor was settled are valid (a flip is not sensor error);
+//              when truth is known (the paper removes Earth rate too) and its turn-on bias removed,
+//              as in Figure 4: the mean over the first turn_on_s of settled samples in each of its
+//              servo's two positions. That is the sensor as a user without DriftLess has it, fixed
+//              in the body and calibrated at turn-on: in one position its g-sensitivity times
+//              gravity is a constant that calibration removes, whereas one turn-on mean for both
+//              positions would leave the difference between them as a false drift. Only samples
+//              where that sensor was settled are valid (a flip is not sensor error);
 //   corrected: the combined output in B minus the true rate when truth is known.
 #include <array>
 #include <vector>
@@ -19,7 +23,8 @@ struct RawGyroSeries {
   std::vector<double> t_s;
   std::array<std::vector<bool>, 2> valid;
   std::array<AxisSeries, 2> rate_radps;  // [sensor][axis][sample]
-  std::array<run::Vec3, 2> turn_on_bias_radps{};
+  // [sensor][servo position: 0 at a negative command, 1 at a positive one]
+  std::array<std::array<run::Vec3, 2>, 2> turn_on_bias_radps{};
   double turn_on_s = 0.0;
 };
 
