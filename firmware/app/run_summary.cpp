@@ -11,7 +11,7 @@ constexpr double kDphPerRadps = 180.0 / std::numbers::pi * 3600.0;
 constexpr double kMgPerMps2 = 1000.0 / 9.80665;
 
 void bias_rows(std::string& out, const char* quantity, const est::BiasFilter<double>& filter,
-               const std::optional<sim::TruthSample>& truth, bool gyro) {
+               const std::optional<simboard::FilterBias>& truth, bool gyro) {
   const double scale = gyro ? kDphPerRadps : kMgPerMps2;
   const char* unit = gyro ? "°/h" : "mg";
   for (int s = 0; s < 2; ++s) {
@@ -19,7 +19,7 @@ void bias_rows(std::string& out, const char* quantity, const est::BiasFilter<dou
       const double estimate = filter.bias(s)(a) * scale;
       const double sigma = filter.sigma(s)(a) * scale;
       if (truth) {
-        const auto& t = gyro ? truth->gyro_bias_radps[static_cast<std::size_t>(s)] : truth->accel_bias_mps2[static_cast<std::size_t>(s)];
+        const auto& t = gyro ? truth->gyro[static_cast<std::size_t>(s)] : truth->accel[static_cast<std::size_t>(s)];
         const double true_value = t(a) * scale;
         out += fmt::format("    {} {} {}  {:>11.2f} {:<4} {:>11.2f} {:>8.2f} {:>9.2f}\n", quantity, s + 1, "xyz"[a], true_value, unit,
                            estimate, sigma, estimate - true_value);
@@ -79,10 +79,13 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
   const auto& watch = loop.estimator().servo_watch();
   out += fmt::format("  servo watch: servo 1 turned uncommanded {} times, rested misplaced {} times; servo 2 {} and {}\n",
                      watch.uncommanded_motions(0), watch.misplacements(0), watch.uncommanded_motions(1), watch.misplacements(1));
-  const std::optional<sim::TruthSample> none;
-  const auto& truth = truth_window != nullptr ? truth_window->latest() : none;
+  const std::optional<simboard::FilterBias> truth =
+      truth_window != nullptr ? truth_window->latest_filter_bias() : std::optional<simboard::FilterBias>{};
   if (truth) {
-    out += "  bias at the end, each sensor's own frame (truth = turn-on + in-run + temperature + g-sensitivity):\n";
+    // The truth each filter holds, not the raw sensor bias: calibrated, a filter estimates the bias
+    // after the calibration's correction with the g-sensitivity compensated (simboard::FilterBiasTruth).
+    out += "  bias at the end, each sensor's own frame (truth = what each filter should hold: the true bias after "
+           "the calibration's correction, g-sensitivity compensated):\n";
     out += "                      truth           estimate       ±1σ     error\n";
   } else {
     out += "  bias estimates at the end, each sensor's own frame:\n";

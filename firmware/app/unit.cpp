@@ -30,6 +30,7 @@ Unit open_unit(const Options& o, const std::optional<sim::Scenario>& scenario, c
     unit.sim_ = std::make_unique<simboard::SimBoard>(scenario->unit, config, o.seed);
     unit.window_ = std::make_unique<TruthWindow>();
     TruthWindow* window = unit.window_.get();  // heap-held: the sinks keep its address when Unit moves
+    window->set_filter_bias_truth(simboard::FilterBiasTruth(config.estimator, unit.sim_->unit().calibration_truth()));
     if (!o.truth_path.empty()) {
       try {
         unit.truth_csv_ = std::make_unique<simboard::TruthRecorder>(
