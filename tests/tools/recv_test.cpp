@@ -2,6 +2,7 @@
 // pseudo-terminal. Every row written must be a frame that was sent intact, and every intact frame
 // must give its row.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <chrono>
 #include <map>
@@ -108,6 +109,26 @@ TEST(ToolsRecv, AStreamJoinedLateSaysHowManySamplesCameBeforeIt) {
   const std::string summary = read_text(dir / "stdout.txt");
   EXPECT_EQ(summary_count(summary, "raw samples before the first one"), 120u) << summary;
   EXPECT_EQ(summary_count(summary, "raw samples missing (sample_seq)"), 0u) << summary;
+}
+
+// A stream that lost its tail says where it ends (the last raw sample by sample_seq and time) and
+// what the unit itself could not send, from its latest status.
+TEST(ToolsRecv, AStreamCutShortSaysWhereItEndsAndWhatTheUnitDropped) {
+  const fs::path dir = scratch_dir();
+  const SyntheticStream s = make_stream(1000, 3);
+  std::vector<std::uint8_t> bytes;
+  for (const EncodedFrame& f : s.frames) {
+    if (f.message_id == mav::msg::DriftlessRawSample::info.id && f.index_in_kind >= 700) break;  // the tail is lost
+    bytes.insert(bytes.end(), f.bytes.begin(), f.bytes.end());
+  }
+  write_bytes(dir / "cut.bin", bytes);
+  ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "cut.bin"), dir), 0) << read_text(dir / "stderr.txt");
+  const std::string summary = read_text(dir / "stdout.txt");
+  EXPECT_EQ(summary_count(summary, "last raw sample (t = " + fmt::format("{:.3f}", static_cast<double>(s.raw[699].time_usec) / 1e6) +
+                                       " s)"),
+            s.raw[699].sample_seq)
+      << summary;
+  EXPECT_NE(summary.find("frames the unit could not send"), std::string::npos) << summary;
 }
 
 TEST(ToolsRecv, CorruptedStreamKeepsEveryIntactFrameAndNoFalseOne) {

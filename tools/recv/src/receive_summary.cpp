@@ -40,6 +40,12 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
   line(text, "sequence gaps (frames lost)", stats.sequence_gaps);
   if (counts.first_sample_seq) line(text, "raw samples before the first one", *counts.first_sample_seq);
   line(text, "raw samples missing (sample_seq)", counts.raw_sequence_gaps);
+  if (counts.last_sample_seq) {
+    char at[64];
+    std::snprintf(at, sizeof at, "last raw sample (t = %.3f s)", counts.last_sample_t_s.value_or(0.0));
+    line(text, at, *counts.last_sample_seq);
+  }
+  if (counts.unit_tx_frames_dropped) line(text, "frames the unit could not send", *counts.unit_tx_frames_dropped);
   line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
   line(text, "corrected rows without flags", counts.corrected_without_flags);
   return text;

@@ -35,6 +35,8 @@ void StreamRows::on_frame(const mav::Frame& frame) {
     }
     if (!counts_.first_sample_seq) counts_.first_sample_seq = raw->sample_seq;
     last_sample_seq_ = raw->sample_seq;
+    counts_.last_sample_seq = raw->sample_seq;
+    counts_.last_sample_t_s = seconds_from_usec(raw->time_usec);
     latest_sample_usec_ = raw->time_usec;
     sink_.raw(raw_row(*raw));
   } else if (const auto bias = mav::decode<mav::msg::DriftlessBias>(frame)) {
@@ -42,6 +44,7 @@ void StreamRows::on_frame(const mav::Frame& frame) {
     sink_.bias(*latest_bias_);
   } else if (const auto status = mav::decode<mav::msg::DriftlessStatus>(frame)) {
     latest_status_ = *status;
+    counts_.unit_tx_frames_dropped = status->tx_frames_dropped;
     sink_.status(status_row(*status));
   }
 }

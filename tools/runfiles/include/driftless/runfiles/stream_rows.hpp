@@ -33,6 +33,11 @@ struct StreamRowCounts {
   // The first raw sample's sample_seq: the unit counts from 0 at boot, so this many samples were
   // sent before the first one received (a receiver started late, or the stream's head was lost).
   std::optional<std::uint32_t> first_sample_seq;
+  // The end: the last raw sample received, and the frames the unit itself could not send (its
+  // latest DRIFTLESS_STATUS.tx_frames_dropped): what a stream lost at its tail.
+  std::optional<std::uint32_t> last_sample_seq;
+  std::optional<double> last_sample_t_s;
+  std::optional<std::uint32_t> unit_tx_frames_dropped;
 };
 
 class StreamRows {
