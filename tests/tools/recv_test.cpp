@@ -111,6 +111,26 @@ TEST(ToolsRecv, AStreamJoinedLateSaysHowManySamplesCameBeforeIt) {
   EXPECT_EQ(summary_count(summary, "raw samples missing (sample_seq)"), 0u) << summary;
 }
 
+// A file with no frame of ours is refused, and leaves no empty recording behind; a folder that
+// was there before stays, with what else it held.
+TEST(ToolsRecv, RefusedInputLeavesNoEmptyOutputs) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "notes.txt") << "not a MAVLink stream, just text\n";
+  EXPECT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "notes.txt") + " --out " + quoted(dir / "run") + " --tlog " +
+                         quoted(dir / "copy.tlog"), dir),
+            1);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("no MAVLink 2 frame"), std::string::npos);
+  EXPECT_NE(read_text(dir / "stdout.txt").find("written: nothing (no frame received)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  EXPECT_FALSE(fs::exists(dir / "copy.tlog"));
+
+  fs::create_directories(dir / "kept");
+  std::ofstream(dir / "kept" / "mine.txt") << "x";
+  EXPECT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "notes.txt") + " --out " + quoted(dir / "kept"), dir), 1);
+  EXPECT_TRUE(fs::exists(dir / "kept" / "mine.txt"));
+  EXPECT_FALSE(fs::exists(dir / "kept" / "corrected.csv"));
+}
+
 // A stream that lost its tail says where it ends (the last raw sample by sample_seq and time) and
 // what the unit itself could not send, from its latest status.
 TEST(ToolsRecv, AStreamCutShortSaysWhereItEndsAndWhatTheUnitDropped) {

@@ -148,13 +148,17 @@ Reception receive(const Settings& s, recv::RunRecorder& recorder, recv::LiveFeed
   }
 }
 
-int report_reception(const Settings& s, const Reception& r, const recv::RunRecorder& recorder) {
+int report_reception(const Settings& s, const Reception& r, recv::RunRecorder& recorder) {
   std::printf("driftless-recv: %s: %s\n", s.source.c_str(), r.end_reason.c_str());
   std::printf("%s", recv::receive_summary(r.stats, recorder.rows().counts()).c_str());
-  std::printf("written:\n%s", recorder.written_text().c_str());
   for (const auto& w : r.warnings) cli::report(kProgram, "warning: " + w);
-  if (r.stats.frames_ok == 0)
+  if (r.stats.frames_ok == 0) {
+    // Refused input leaves no empty files behind to be mistaken for a recording.
+    recorder.discard();
+    std::printf("written: nothing (no frame received)\n");
     throw cli::Stop{cli::kBadInput, s.source + ": no MAVLink 2 frame of the driftless dialect was received"};
+  }
+  std::printf("written:\n%s", recorder.written_text().c_str());
   return cli::kSuccess;
 }
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "driftless/csv/csv_error.hpp"
 #include "driftless/runfiles/recorded_stream.hpp"
 
 namespace driftless::recv {
@@ -11,6 +12,7 @@ RunRecorder::RunRecorder(const std::optional<std::filesystem::path>& out_dir,
     : out_dir_(out_dir), tlog_path_(tlog_path) {
   if (out_dir_) {
     std::error_code ec;
+    created_out_dir_ = !std::filesystem::exists(*out_dir_);
     std::filesystem::create_directories(*out_dir_, ec);
     if (ec) throw std::runtime_error(out_dir_->string() + ": cannot create the output folder: " + ec.message());
     corrected_ = std::make_unique<run::CorrectedWriter>(*out_dir_ / run::kCorrectedFile);
@@ -58,6 +60,28 @@ void RunRecorder::finish() {
     if (tlog_failed_ || tlog_stream_.fail()) {
       throw std::runtime_error(tlog_path_->string() + ": write failed (disk full or I/O error)");
     }
+  }
+}
+
+void RunRecorder::discard() {
+  std::error_code ec;  // best effort: what cannot be removed stays, and was already reported as empty
+  if (out_dir_) {
+    try {
+      corrected_->close();
+      bias_->close();
+      raw_->close();
+      status_->close();
+    } catch (const csv::CsvError&) {
+      // The files are removed below: a failed flush of an empty file changes nothing.
+    }
+    for (const char* name : {run::kCorrectedFile, run::kBiasFile, run::kRawFile, run::kStatusFile}) {
+      std::filesystem::remove(*out_dir_ / name, ec);
+    }
+    if (created_out_dir_ && std::filesystem::is_empty(*out_dir_, ec)) std::filesystem::remove(*out_dir_, ec);
+  }
+  if (tlog_) {
+    tlog_stream_.close();
+    std::filesystem::remove(*tlog_path_, ec);
   }
 }
 

@@ -22,6 +22,9 @@ class RunRecorder final : public run::RowSink {
 
   // One decoded frame, stamped for the tlog (µs since the Unix epoch).
   void on_frame(const mav::Frame& frame, std::uint64_t timestamp_us);
+  // Removes what the constructor created (the files, and the folder when it made it and it is
+  // empty then): for a stream that delivered nothing.
+  void discard();
   // Every row written is also handed to `sink` (the live view's feed); nullptr: none.
   void also_send_rows_to(run::RowSink* sink) { also_ = sink; }
   // Flushes and closes everything; throws when a write failed.
@@ -38,6 +41,7 @@ class RunRecorder final : public run::RowSink {
 
  private:
   std::optional<std::filesystem::path> out_dir_;
+  bool created_out_dir_ = false;
   std::optional<std::filesystem::path> tlog_path_;
   std::unique_ptr<run::CorrectedWriter> corrected_;
   std::unique_ptr<run::BiasWriter> bias_;
