@@ -193,6 +193,14 @@ TEST(ToolsReplay, BadCsvRowIsAnErrorNamingLineAndColumn) {
   EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(input) + " --out " + quoted(dir / "r"), dir), 1);
   const std::string err = read_text(dir / "stderr.txt");
   EXPECT_NE(err.find("raw.csv:43: column 'g2_y' (field 11): not a number '0.0x1'"), std::string::npos) << err;
+  // A refused input leaves no partial replay behind; a folder that was there keeps what else it holds.
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  fs::create_directories(dir / "kept");
+  std::ofstream(dir / "kept" / "mine.txt") << "x";
+  EXPECT_EQ(run_tool(DRIFTLESS_REPLAY_EXE " --uncalibrated " + quoted(input) + " --out " + quoted(dir / "kept"), dir), 1);
+  EXPECT_TRUE(fs::exists(dir / "kept" / "mine.txt"));
+  EXPECT_FALSE(fs::exists(dir / "kept" / "corrected.csv"));
+  EXPECT_FALSE(fs::exists(dir / "kept" / "bias.csv"));
 }
 
 TEST(ToolsReplay, SkipBadRowsSkipsAndCountsThem) {

@@ -82,11 +82,35 @@ fw::UnitConfig replay_config(const Settings& s) {
   return config;
 }
 
-void create_output_folder(const Settings& s) {
+// Creates --out; true when it was not there before.
+bool create_output_folder(const Settings& s) {
   std::error_code ec;
+  const bool created = !fs::exists(s.out_dir, ec);
   fs::create_directories(s.out_dir, ec);
   if (ec) throw cli::Stop{cli::kBadOutput, s.out_dir + ": cannot create the output folder: " + ec.message()};
+  return created;
 }
+
+// A refused input leaves no partial or empty run folder behind to be taken for a replay: unless
+// kept, the replay's files go, and the folder too when this run made it and nothing else is in it.
+class OutputsUnlessKept {
+ public:
+  OutputsUnlessKept(fs::path dir, bool created_dir) : dir_(std::move(dir)), created_dir_(created_dir) {}
+  OutputsUnlessKept(const OutputsUnlessKept&) = delete;
+  OutputsUnlessKept& operator=(const OutputsUnlessKept&) = delete;
+  ~OutputsUnlessKept() {
+    if (kept_) return;
+    std::error_code ec;  // best effort
+    for (const char* name : {run::kCorrectedFile, run::kBiasFile, run::kRawFile}) fs::remove(dir_ / name, ec);
+    if (created_dir_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  fs::path dir_;
+  bool created_dir_;
+  bool kept_ = false;
+};
 
 // Feeds every recorded sample through the estimator into the output files.
 replay::InputReport replay_samples(const Settings& s, replay::InputKind kind, replay::ReplayRun& replay_run) {
@@ -170,8 +194,10 @@ void print_result(const Settings& s, replay::InputKind kind, const replay::Repla
 int replay_recording(const Settings& s) {
   const fw::UnitConfig config = replay_config(s);
   const int bias_every = s.bias_every.value_or(fw::bias_decimation(config));
-  create_output_folder(s);
+  const bool created_dir = create_output_folder(s);
   const replay::InputKind kind = replay::detect_input_kind(s.input);
+  // Declared before the run, so the run's files are closed before they are removed.
+  OutputsUnlessKept outputs(s.out_dir, created_dir);
   std::optional<replay::ReplayRun> replay_run;
   try {
     replay_run.emplace(config.estimator, bias_every, s.out_dir, kind == replay::InputKind::recording);
@@ -180,6 +206,7 @@ int replay_recording(const Settings& s) {
   }
   const replay::InputReport report = replay_samples(s, kind, *replay_run);
   report_input(s, kind, report, config, replay_run->samples(), replay_run->commands_moved());
+  outputs.keep();
   print_result(s, kind, *replay_run, config, bias_every);
   return cli::kSuccess;
 }
