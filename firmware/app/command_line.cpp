@@ -21,14 +21,16 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_option("--config", o.config_path, "unit configuration file (TOML); built-in defaults when absent");
   cli.add_option("--scenario", o.scenario, "simulated situation: " + cli::join(sim::scenario_names()));
   cli.add_option("--preset", o.preset, "simulated sensor grade: " + cli::join(sim::preset_names()));
+  // Defaults that are not a value (a scenario's length, the config's baud, no faults) are said in words.
   cli.add_option("--duration", o.duration_s, "seconds of unit time (simulated: the scenario's length; hardware: forever)")
+      ->default_str("")
       ->check(cli::positive_number());
   cli.add_option("--seed", o.seed, "seed of the simulated unit (same seed, same bytes)");
   cli.add_option("--unit-seed", o.unit_seed,
                  "simulated unit only: draw the unit's fixed errors from this seed and the noise from --seed, so a "
                  "calibration run and a later run are the same unit (default: both from --seed)");
   cli.add_option("--serial", o.serial, "none, pty (creates one and prints its path) or a serial device");
-  cli.add_option("--baud", o.baud, "serial baud rate (overrides link.baud)");
+  cli.add_option("--baud", o.baud, "serial baud rate (overrides link.baud)")->default_str("");
   cli.add_option("--record", o.record_path, "write the stream as a MAVLink tlog");
   cli.add_option("--truth", o.truth_path, "simulated unit only: write the ground truth CSV");
   cli.add_option("--calibration", o.calibration_path, "calibration file from driftless-calibrate (overrides [calibration] file)");

@@ -13,17 +13,32 @@
 namespace driftless::tools_test {
 namespace {
 
-struct Program {
-  const char* name;
-  const char* exe;
-};
+using Program = ToolProgram;
 
-const std::vector<Program>& programs() {
-  static const std::vector<Program> all{{"driftless", DRIFTLESS_FIRMWARE_EXE},      {"driftless-recv", DRIFTLESS_RECV_EXE},
-                                        {"driftless-replay", DRIFTLESS_REPLAY_EXE}, {"driftless-report", DRIFTLESS_REPORT_EXE},
-                                        {"driftless-allan", DRIFTLESS_ALLAN_EXE},   {"driftless-calibrate", DRIFTLESS_CALIBRATE_EXE},
-                                        {"driftless-bench", DRIFTLESS_BENCH_EXE}};
-  return all;
+const std::vector<Program>& programs() { return tool_programs(); }
+
+// Options whose default is a value show it in the help; those whose default is a situation
+// ("the scenario's length") say it in words and show no misleading number.
+TEST(ToolsCommandLine, HelpShowsTheDefaults) {
+  const fs::path dir = scratch_dir();
+  const auto help_of = [&](const char* exe) {
+    EXPECT_EQ(run_tool(std::string(exe) + " --help", dir), 0);
+    return read_text(dir / "stdout.txt");
+  };
+  const std::string firmware = help_of(DRIFTLESS_FIRMWARE_EXE);
+  for (const char* shown : {"--scenario TEXT=lab", "--preset TEXT=datasheet", "--seed UINT=1", "--serial TEXT=none"}) {
+    EXPECT_NE(firmware.find(shown), std::string::npos) << shown << "\n" << firmware;
+  }
+  EXPECT_EQ(firmware.find("=-1"), std::string::npos) << firmware;
+  EXPECT_EQ(firmware.find("=[]"), std::string::npos) << firmware;
+  const std::string bench = help_of(DRIFTLESS_BENCH_EXE);
+  EXPECT_NE(bench.find("--seeds INT:INT in [1 - 1000]=10"), std::string::npos) << bench;
+  EXPECT_NE(bench.find("--out TEXT=bench-out"), std::string::npos) << bench;
+  EXPECT_NE(help_of(DRIFTLESS_RECV_EXE).find("--baud INT=921600"), std::string::npos);
+  EXPECT_NE(help_of(DRIFTLESS_REPLAY_EXE).find("--out TEXT=replay"), std::string::npos);
+  const std::string allan = help_of(DRIFTLESS_ALLAN_EXE);
+  EXPECT_EQ(allan.find("=[]"), std::string::npos) << allan;
+  EXPECT_EQ(help_of(DRIFTLESS_CALIBRATE_EXE).find("=0 REQUIRED"), std::string::npos);
 }
 
 TEST(ToolsCommandLine, HelpAnswersWithStatusZero) {

@@ -15,20 +15,9 @@
 namespace driftless::tools_test {
 namespace {
 
-struct Program {
-  const char* name;
-  const char* exe;
-};
+using Program = ToolProgram;
 
-void PrintTo(const Program& program, std::ostream* os) { *os << program.name; }
-
-const std::vector<Program>& programs() {
-  static const std::vector<Program> list{{"driftless", DRIFTLESS_FIRMWARE_EXE},     {"driftless-calibrate", DRIFTLESS_CALIBRATE_EXE},
-                                         {"driftless-recv", DRIFTLESS_RECV_EXE},    {"driftless-replay", DRIFTLESS_REPLAY_EXE},
-                                         {"driftless-report", DRIFTLESS_REPORT_EXE}, {"driftless-allan", DRIFTLESS_ALLAN_EXE},
-                                         {"driftless-bench", DRIFTLESS_BENCH_EXE}};
-  return list;
-}
+const std::vector<Program>& programs() { return tool_programs(); }
 
 std::string exe_of(const std::string& name) {
   for (const Program& p : programs()) {

@@ -213,4 +213,22 @@ inline void write_bytes(const fs::path& path, const std::vector<std::uint8_t>& b
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
+// Every program of the project a user runs, by name and built path.
+struct ToolProgram {
+  const char* name;
+  const char* exe;
+};
+
+inline const std::vector<ToolProgram>& tool_programs() {
+  static const std::vector<ToolProgram> all{
+      {"driftless", DRIFTLESS_FIRMWARE_EXE},         {"driftless-calibrate", DRIFTLESS_CALIBRATE_EXE},
+      {"driftless-recv", DRIFTLESS_RECV_EXE},        {"driftless-replay", DRIFTLESS_REPLAY_EXE},
+      {"driftless-report", DRIFTLESS_REPORT_EXE},    {"driftless-allan", DRIFTLESS_ALLAN_EXE},
+      {"driftless-bench", DRIFTLESS_BENCH_EXE}};
+  return all;
+}
+
+// Test names and failure messages show the program's name.
+inline void PrintTo(const ToolProgram& program, std::ostream* os) { *os << program.name; }
+
 }  // namespace driftless::tools_test

@@ -242,6 +242,7 @@ void describe_command_line(CLI::App& app, Settings& settings) {
       ->delimiter(',');
   app.add_option("--out", settings.out_dir, "output folder (created if missing)")->capture_default_str();
   app.add_option("--rate", settings.rate_hz, "sample rate in Hz (default: median spacing of the time column)")
+      ->default_str("")
       ->check(cli::positive_number());
   app.add_option("--time-column", settings.time_column, "time-stamp column in seconds")->capture_default_str();
   app.add_option("--from-s", settings.from_s,

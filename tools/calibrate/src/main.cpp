@@ -55,6 +55,7 @@ void describe_command_line(CLI::App& app, Settings& s) {
   app.add_option("--latitude-deg", s.latitude_deg,
                  "geodetic latitude of the table, degrees: sets the Earth rate the gyros see at rest and the "
                  "normal gravity the accelerometers see; both are references of the fit")
+      ->default_str("")
       ->required()
       ->check(cli::number_between(-90.0, 90.0));
   app.add_option("--table-rate-dps", s.procedure.table_rate_dps, "the table's constant swing rate, °/s")

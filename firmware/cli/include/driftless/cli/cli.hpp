@@ -56,7 +56,12 @@ int run_main(std::string_view program, std::string description, int argc, const 
              Steps&& steps) {
   Settings settings;
   CLI::App app{std::move(description)};
+  // Every option's help shows its default value (an empty one shows nothing).
+  app.option_defaults()->always_capture_default();
   describe(app, settings);
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_default_str() == "[]") option->default_str("");  // an empty list is no default worth showing
+  }
   add_version_flag(app, program);
   if (const auto status = parse(app, argc, argv)) return *status;
   return run(program, [&] { return steps(settings); });
