@@ -1,16 +1,21 @@
 # A laptop without libgpiod and hidapi can build the simulation and the tools: with pkg-config
 # seeing none of their .pc files, -DDRIFTLESS_WITH_HARDWARE=OFF configures, defines no hardware
 # backend and no hardware test, while ON stops and names what is missing (no folder is skipped
-# silently). Run as: cmake -DSOURCE_DIR=... -DWORK_DIR=... -P configure_without_hardware.cmake
+# silently). pkg-config also finds cpp-httplib, so the live view is off here, and left on it
+# must stop and name cpp-httplib too. Run as: cmake -DSOURCE_DIR=... -DWORK_DIR=... -P configure_without_hardware.cmake
 set(ENV{PKG_CONFIG_LIBDIR} "${WORK_DIR}/no-pkgconfig")
 set(ENV{PKG_CONFIG_PATH} "")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}/no-pkgconfig")
 
 function(configure name hardware result_var output_var)
+  set(live_view OFF)
+  if(ARGC GREATER 4)
+    set(live_view ${ARGV4})
+  endif()
   execute_process(
     COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/${name}" -DDRIFTLESS_WITH_HARDWARE=${hardware}
-            -DDRIFTLESS_BUILD_BENCHMARKS=OFF
+            -DDRIFTLESS_BUILD_BENCHMARKS=OFF -DDRIFTLESS_LIVE_VIEW=${live_view}
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${result_var} ${result} PARENT_SCOPE)
   set(${output_var} "${out}${err}" PARENT_SCOPE)
@@ -42,4 +47,12 @@ string(FIND "${on_output}" "libgpiod" named)
 if(named EQUAL -1)
   message(FATAL_ERROR "DRIFTLESS_WITH_HARDWARE=ON failed without naming libgpiod:\n${on_output}")
 endif()
-message(STATUS "OFF configures without libgpiod and hidapi; ON refuses and names libgpiod")
+configure(live OFF live_result live_output ON)
+if(live_result EQUAL 0)
+  message(FATAL_ERROR "DRIFTLESS_LIVE_VIEW=ON configured without cpp-httplib")
+endif()
+string(FIND "${live_output}" "libcpp-httplib-dev" named)
+if(named EQUAL -1)
+  message(FATAL_ERROR "DRIFTLESS_LIVE_VIEW=ON failed without naming cpp-httplib:\n${live_output}")
+endif()
+message(STATUS "OFF configures without libgpiod and hidapi; ON refuses and names libgpiod; the live view names cpp-httplib")

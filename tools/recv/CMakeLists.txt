@@ -25,7 +25,11 @@ driftless_target_options(driftless-recv)
 
 if(DRIFTLESS_LIVE_VIEW)
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(cpp_httplib REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+  pkg_check_modules(cpp_httplib IMPORTED_TARGET GLOBAL cpp-httplib)
+  if(NOT cpp_httplib_FOUND)
+    message(FATAL_ERROR "driftless-recv's live view needs cpp-httplib (Debian: sudo apt-get install libcpp-httplib-dev), "
+                        "or configure with -DDRIFTLESS_LIVE_VIEW=OFF")
+  endif()
   find_program(DRIFTLESS_NPM_EXECUTABLE NAMES npm)
   if(NOT DRIFTLESS_NPM_EXECUTABLE)
     message(FATAL_ERROR "driftless-recv's live view needs npm at build time to fetch its charting library "
