@@ -12,6 +12,7 @@ case "$mode" in run|test) ;; *) echo "usage: bash cmake/setup.sh run|test" >&2; 
 
 source cmake/install-missing.sh
 install_missing cmake/debian-packages.txt
+if [[ "$mode" == test ]]; then install_missing cmake/debian-test-packages.txt; fi
 
 cmake --preset release >/dev/null
 if [[ "$mode" == run ]]; then
