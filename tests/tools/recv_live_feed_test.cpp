@@ -125,6 +125,19 @@ TEST(ToolsRecvLiveFeed, AUnitRestartStartsANewEpoch) {
   EXPECT_NE(t, "[]") << t;
 }
 
+// After a restart seen first in a bias row, the next corrected row is no second restart.
+TEST(ToolsRecvLiveFeed, ARestartSeenFirstInTheBiasRowsIsOneRestart) {
+  recv::LiveFeed feed("x");
+  feed.bias(bias_at(100.0, 1e-5, 1e-4));
+  for (int k = 0; k < 20; ++k) feed.corrected(corrected_at(100.0 + 0.005 * k, 0.0));
+  feed.bias(bias_at(0.5, 1e-5, 1e-4));  // the unit's clock went back
+  for (int k = 0; k < 20; ++k) feed.corrected(corrected_at(0.5 + 0.005 * k, 0.0));
+  recv::LiveCursor cursor;
+  const std::string json = feed.update_json(cursor);
+  EXPECT_EQ(json_number(json, "epoch"), 1.0) << json;
+  EXPECT_EQ(json_array(json.substr(json.find("\"biases\"")), "t_s"), "[0.5]") << json;
+}
+
 TEST(ToolsRecvLiveFeed, StateNamesFlagsCalibrationAndLinkCountersAndEscapesText) {
   recv::LiveFeed feed("odd \"name\"\\\n.tlog");
   feed.corrected(corrected_at(1.0, 0.0, est::output_flags::degraded | est::output_flags::sensor1_used));

@@ -2,6 +2,7 @@
 // served, and after the file ends the page keeps its final state until the program is stopped.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <regex>
@@ -84,6 +85,65 @@ TEST(ToolsRecvServe, AFileIsServedAndItsFinalStateKeptUntilStopped) {
   ASSERT_TRUE(wait_for_line(dir / "status.txt", std::regex(R"((\d+)\n)"), std::chrono::seconds(20), status));
   EXPECT_EQ(status, "0\n") << read_text(dir / "stderr.txt");
   EXPECT_NE(read_text(dir / "run" / "corrected.csv").find("\n12.995,"), std::string::npos);
+}
+
+// A page holds a server thread while its event stream is open: beyond six open streams a page is
+// told to come back later (503), and the page itself still loads.
+TEST(ToolsRecvServe, OpenEventStreamsAreCappedAndPagesStillLoad) {
+  const fs::path dir = scratch_dir();
+  write_bytes(dir / "run.tlog", tlog_bytes(make_stream(400, 4)));
+  const std::string command = "( " + driftless::test::shell_launcher_prefix() + DRIFTLESS_RECV_EXE " " +
+                              quoted(dir / "run.tlog") + " --serve 0 >" + quoted(dir / "stdout.txt") + " 2>" +
+                              quoted(dir / "stderr.txt") + " & p=$!; echo $p >" + quoted(dir / "pid.txt") + "; wait $p; echo $? >" +
+                              quoted(dir / "status.txt") + " ) &";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::string out;
+  const auto kept = wait_for_line(dir / "stdout.txt", std::regex(R"(keeps the final state at http://127\.0\.0\.1:(\d+)/)"),
+                                  std::chrono::seconds(60), out);
+  ASSERT_TRUE(kept) << out;
+  const int port = std::stoi((*kept)[1].str());
+
+  std::atomic<bool> done{false};
+  std::atomic<int> streaming{0};
+  std::vector<std::thread> pages;
+  for (int k = 0; k < 6; ++k) {
+    pages.emplace_back([&] {
+      httplib::Client client("127.0.0.1", port);
+      bool counted = false;
+      client.Get("/events", [&](const char*, std::size_t) {
+        if (!counted) ++streaming;
+        counted = true;
+        return !done;
+      });
+    });
+  }
+  for (int k = 0; k < 200 && streaming < 6; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_EQ(streaming, 6);
+  httplib::Client client("127.0.0.1", port);
+  const auto seventh = client.Get("/events");
+  ASSERT_TRUE(seventh);
+  EXPECT_EQ(seventh->status, 503);
+  const auto page = client.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  done = true;
+  for (auto& t : pages) t.join();
+
+  ASSERT_EQ(::kill(std::stoi(read_text(dir / "pid.txt")), SIGTERM), 0);
+  std::string status;
+  ASSERT_TRUE(wait_for_line(dir / "status.txt", std::regex(R"((\d+)\n)"), std::chrono::seconds(20), status));
+  EXPECT_EQ(status, "0\n");
+}
+
+// Refused at once (a file without one frame of ours): the live view started, and stops at once
+// too, every time (httplib's stop() did nothing before its listen loop ran: 28 of 40 such runs hung).
+TEST(ToolsRecvServe, AnInputRefusedAtOnceEndsTheServerToo) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "text.tlog") << "no MAVLink here\n";
+  for (int k = 0; k < 15; ++k) {
+    ASSERT_EQ(run_tool("timeout -k 5 20 " DRIFTLESS_RECV_EXE " " + quoted(dir / "text.tlog") + " --serve 0", dir), 1)
+        << "run " << k << " (124: it hung): " << read_text(dir / "stderr.txt");
+  }
 }
 
 TEST(ToolsRecvServe, AnAddressThatCannotBeBoundIsABadInputNamedAsSuch) {

@@ -18,9 +18,10 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kDphPerRadps = kDegPerRad * 3600.0;
 constexpr double kMgPerMps2 = 1000.0 / 9.80665;
 
-void append_number(std::string& out, double x) {
+// 7 digits for values; times get 10, so that 40 ms bins stay apart after days of unit time.
+void append_number(std::string& out, double x, int digits = 7) {
   if (std::isfinite(x)) {
-    fmt::format_to(std::back_inserter(out), "{:.7g}", x);
+    fmt::format_to(std::back_inserter(out), "{:.{}g}", x, digits);
   } else {
     out += "null";  // JSON has no NaN; the page draws a gap
   }
@@ -43,13 +44,11 @@ void append_string(std::string& out, const std::string& text) {
 
 // "name":[v(0),v(1),...] for k in [from, to).
 template <typename Value>
-void append_column(std::string& out, const char* name, std::size_t from, std::size_t to, Value value) {
-  out += '"';
-  out += name;
-  out += "\":[";
+void append_time_column(std::string& out, std::size_t from, std::size_t to, Value value) {
+  out += "\"t_s\":[";
   for (std::size_t k = from; k < to; ++k) {
     if (k != from) out += ',';
-    append_number(out, value(k));
+    append_number(out, value(k), 10);
   }
   out += ']';
 }
@@ -157,6 +156,7 @@ void LiveFeed::restart() {
   biases_dropped_ = 0;
   bin_ = {};
   latest_bias_.reset();
+  latest_t_s_.reset();  // so that the next row of the other kind does not see a second restart
   ++epoch_;
 }
 
@@ -183,9 +183,15 @@ void LiveFeed::changed() {
   news_.notify_all();
 }
 
+void LiveFeed::release_waiters() {
+  const std::lock_guard lock(mutex_);
+  released_ = true;
+  news_.notify_all();
+}
+
 bool LiveFeed::wait_for_news(const LiveCursor& cursor, std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
-  return news_.wait_for(lock, timeout, [&] { return version_ != cursor.seen_version; });
+  return news_.wait_for(lock, timeout, [&] { return released_ || version_ != cursor.seen_version; });
 }
 
 std::string LiveFeed::update_json(LiveCursor& cursor) const {
@@ -201,7 +207,7 @@ std::string LiveFeed::update_json(LiveCursor& cursor) const {
       static_cast<std::size_t>(std::max(cursor.next_rate, rates_dropped_) - rates_dropped_);
   const std::size_t rate_to = rates_.size();
   out += "\"rates\":{";
-  append_column(out, "t_s", rate_from, rate_to, [&](std::size_t k) { return rates_[k].t_s; });
+  append_time_column(out, rate_from, rate_to, [&](std::size_t k) { return rates_[k].t_s; });
   out += ',';
   append_columns(out, "gyro_dps", 3, rate_from, rate_to,
                  [&](std::size_t k, std::size_t a) { return rates_[k].gyro_radps[a] * kDegPerRad; });
@@ -221,7 +227,7 @@ std::string LiveFeed::update_json(LiveCursor& cursor) const {
     return [this, field, scale](std::size_t k, std::size_t c) { return (biases_[k].*field)[c / 3][c % 3] * scale; };
   };
   out += "\"biases\":{";
-  append_column(out, "t_s", bias_from, bias_to, [&](std::size_t k) { return biases_[k].t_s; });
+  append_time_column(out, bias_from, bias_to, [&](std::size_t k) { return biases_[k].t_s; });
   out += ',';
   append_columns(out, "gyro_bias_dph", 6, bias_from, bias_to, per_sensor(&run::BiasRow::gyro_bias_radps, kDphPerRadps));
   out += ',';
@@ -244,7 +250,7 @@ std::string LiveFeed::state_json() const {
   std::string out = "{\"source\":";
   append_string(out, source_);
   out += ",\"t_s\":";
-  append_number(out, latest_t_s_.value_or(std::nan("")));
+  append_number(out, latest_t_s_.value_or(std::nan("")), 10);
   const std::uint16_t flags = latest_flags_.value_or(status_ ? status_->output_flags : 0);
   out += ",\"flags\":";
   if (latest_flags_ || status_) {

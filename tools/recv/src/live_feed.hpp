@@ -56,6 +56,8 @@ class LiveFeed final : public run::RowSink {
   // The stream ended (file done, port closed, stopped): the page says so and why.
   void end(const std::string& reason);
 
+  // Ends every wait_for_news now and from then on (the server is stopping).
+  void release_waiters();
   // Waits until the feed holds something the client has not seen, or `timeout` passes.
   bool wait_for_news(const LiveCursor& cursor, std::chrono::milliseconds timeout) const;
   // One update for the page, as a JSON object: the points after `cursor` and the current state.
@@ -88,6 +90,7 @@ class LiveFeed final : public run::RowSink {
   mutable std::condition_variable news_;
   std::uint64_t version_ = 0;
   std::uint64_t epoch_ = 0;
+  bool released_ = false;
 
   RateBin bin_;
   double bin_start_s_ = 0.0;

@@ -17,6 +17,9 @@ namespace {
 constexpr auto kQuietEventInterval = std::chrono::milliseconds(1000);
 // Updates are sent at most this often: 10 Hz is smooth to the eye and cheap to draw.
 constexpr auto kEventInterval = std::chrono::milliseconds(100);
+// Each open event stream holds one of the server's worker threads (at least 8) for as long as it
+// is open; beyond this many, a page is told to come back later, so that page loads still get one.
+constexpr int kMaxEventStreams = 6;
 
 class HttplibLiveView final : public LiveView {
  public:
@@ -38,7 +41,10 @@ class HttplibLiveView final : public LiveView {
     }
     const bool ipv6 = where.host.find(':') != std::string::npos;
     url_ = "http://" + (ipv6 ? "[" + where.host + "]" : where.host) + ":" + std::to_string(port) + "/";
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    thread_ = std::thread([this] {
+      server_.listen_after_bind();
+      listening_done_ = true;
+    });
   }
 
   ~HttplibLiveView() override { stop(); }
@@ -47,13 +53,27 @@ class HttplibLiveView final : public LiveView {
 
   void stop() override {
     if (stopping_.exchange(true)) return;
-    server_.stop();
+    feed_.release_waiters();  // event streams waiting for news end now, not after their timeout
+    // httplib's stop() does nothing until its listen loop has started: a stop right after the
+    // start (an input refused at once) would leave that loop in accept() for ever. So stop until
+    // the loop has ended.
+    while (!listening_done_) {
+      server_.stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     if (thread_.joinable()) thread_.join();
   }
 
  private:
   void stream_events(httplib::Response& res) {
     res.set_header("Cache-Control", "no-cache");
+    if (open_streams_.fetch_add(1) >= kMaxEventStreams) {
+      open_streams_.fetch_sub(1);
+      res.status = 503;
+      res.set_header("Retry-After", "5");
+      res.set_content("too many live pages are open on this driftless-recv", "text/plain");
+      return;
+    }
     auto cursor = std::make_shared<LiveCursor>();
     auto last_sent = std::make_shared<std::chrono::steady_clock::time_point>();
     res.set_chunked_content_provider("text/event-stream", [this, cursor, last_sent](std::size_t, httplib::DataSink& sink) {
@@ -66,7 +86,8 @@ class HttplibLiveView final : public LiveView {
       const std::string event = "data: " + feed_.update_json(*cursor) + "\n\n";
       *last_sent = std::chrono::steady_clock::now();
       return sink.write(event.data(), event.size());
-    });
+    },
+    [this](bool) { open_streams_.fetch_sub(1); });
   }
 
   LiveFeed& feed_;
@@ -74,6 +95,8 @@ class HttplibLiveView final : public LiveView {
   std::string url_;
   std::thread thread_;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> listening_done_{false};
+  std::atomic<int> open_streams_{0};
 };
 
 }  // namespace

@@ -116,17 +116,28 @@ Reception receive_from_port(const Settings& s, recv::RunRecorder& recorder, recv
   return {r.stats, r.end_reason, {}};
 }
 
+// Thrown out of the reading callback when a stop signal came (--serve installs the handlers).
+struct ReadingStopped {
+  std::string reason;
+};
+
 Reception receive_from_file(const Settings& s, recv::RunRecorder& recorder, recv::ReceptionView& view) {
   mav::ParserStats running{};
-  const run::RecordingRead r = run::read_recording(s.source, [&](const mav::Frame& frame, std::uint64_t stamp_us) {
-    recorder.on_frame(frame, stamp_us != 0 ? stamp_us : unix_time_us());
-    ++running.frames_ok;
-    view.update(running, recorder.rows());
-  });
-  return {r.stats,
-          std::string("end of ") + (r.format == run::RecordingFormat::tlog ? "tlog (" + std::to_string(r.records) + " records)"
-                                                                           : "raw byte capture"),
-          r.warnings};
+  try {
+    const run::RecordingRead r = run::read_recording(s.source, [&](const mav::Frame& frame, std::uint64_t stamp_us) {
+      if (const auto stop = recv::stop_requested()) throw ReadingStopped{*stop};
+      recorder.on_frame(frame, stamp_us != 0 ? stamp_us : unix_time_us());
+      ++running.frames_ok;
+      view.update(running, recorder.rows());
+    });
+    return {r.stats,
+            std::string("end of ") +
+                (r.format == run::RecordingFormat::tlog ? "tlog (" + std::to_string(r.records) + " records)" : "raw byte capture"),
+            r.warnings};
+  } catch (const ReadingStopped& stopped) {
+    // What was read so far is kept and written; the summary says the file was not read to its end.
+    return {running, stopped.reason + " before the end of the file", {}};
+  }
 }
 
 // Receives the whole stream into the recorder; a write failure is bad output, a read failure bad input.

@@ -16,6 +16,8 @@ extern "C" void on_stop_signal(int signal) { g_stop_signal = signal; }
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
+  // One signal asks for an orderly end; a second one (the same key again) ends the program at once.
+  action.sa_flags = SA_RESETHAND;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);

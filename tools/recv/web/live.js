@@ -67,6 +67,7 @@ function settledRange(u) {
       if (v > hi) hi = v;
     }
   }
+  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [-1, 1];  // nothing but gaps yet
   if (!(hi > lo)) return [lo - 1, lo + 1];
   const margin = 0.05 * (hi - lo);
   return [lo - margin, hi + margin];
