@@ -10,7 +10,7 @@ add_library(driftless_recv_parts STATIC
   src/live_feed.cpp
   src/serve_address.cpp)
 target_include_directories(driftless_recv_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(driftless_recv_parts PUBLIC driftless::runfiles PRIVATE fmt::fmt)
+target_link_libraries(driftless_recv_parts PUBLIC driftless::runfiles PRIVATE driftless::unit_config fmt::fmt)
 driftless_target_options(driftless_recv_parts)
 add_library(driftless::recv_parts ALIAS driftless_recv_parts)
 

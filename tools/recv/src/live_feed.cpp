@@ -10,6 +10,7 @@
 
 #include "output_flag_names.hpp"
 #include "driftless/estimator/estimator.hpp"
+#include "driftless/firmware/calibration_file.hpp"
 
 namespace driftless::recv {
 namespace {
@@ -263,7 +264,7 @@ std::string LiveFeed::state_json() const {
   if (status_) {
     const mav::msg::DriftlessStatus& s = *status_;
     out += ",\"calibration\":";
-    append_string(out, s.calibration_id == 0 ? std::string("uncalibrated") : fmt::format("{:08x}", s.calibration_id));
+    append_string(out, s.calibration_id == 0 ? std::string("uncalibrated") : fw::format_calibration_id(s.calibration_id));
     fmt::format_to(std::back_inserter(out),
                    ",\"schedule_state\":{},\"rotation_enabled\":{},\"servos_held_out\":{},\"gyro_updates\":{},"
                    "\"accel_updates\":{},\"gyro_rejected_updates\":{},\"accel_rejected_updates\":{},\"loop_overruns\":{}",

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <utility>
 
+#include "driftless/firmware/calibration_file.hpp"
 #include "output_flag_names.hpp"
 
 namespace driftless::recv {
@@ -50,13 +51,7 @@ std::string status_text(double frames_per_s, const mav::ParserStats& stats, cons
   }
   if (const auto& status = rows.latest_status()) {
     text += "  flags " + notable_flag_names(status->output_flags);
-    char cal[32];
-    if (status->calibration_id == 0) {
-      std::snprintf(cal, sizeof cal, "  uncalibrated");
-    } else {
-      std::snprintf(cal, sizeof cal, "  cal %08x", static_cast<unsigned>(status->calibration_id));
-    }
-    text += cal;
+    text += status->calibration_id == 0 ? std::string("  uncalibrated") : "  cal " + fw::format_calibration_id(status->calibration_id);
   }
   if (const auto& b = rows.latest_bias()) {
     char sigma[64];
