@@ -34,6 +34,9 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_option("--record", o.record_path, "write the stream as a MAVLink tlog");
   cli.add_option("--truth", o.truth_path, "simulated unit only: write the ground truth CSV");
   cli.add_option("--calibration", o.calibration_path, "calibration file from driftless-calibrate (overrides [calibration] file)");
+  cli.add_option("--signing-key", o.signing_key_path,
+                 "MAVLink signing key file (64 hex digits; overrides link.signing_key_file): the unit signs its "
+                 "stream and obeys only commands signed with it");
   cli.add_flag("--uncalibrated", o.uncalibrated, "run without a calibration on purpose (nominal scale, g-sensitivity, end points)");
   cli.add_flag("--quiet", o.quiet, "no progress line");
   cli.add_option("--fault", o.faults,

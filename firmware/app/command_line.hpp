@@ -22,6 +22,7 @@ struct Options {
   std::string record_path;
   std::string truth_path;
   std::string calibration_path;
+  std::string signing_key_path;
   bool uncalibrated = false;
   bool quiet = false;
   std::vector<std::string> faults;  // --fault KIND@T[:D[:TARGET]], simulated unit only

@@ -1,6 +1,9 @@
 #include "hardware_board.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <utility>
 
 #include <fmt/format.h>
@@ -70,6 +73,15 @@ std::string probe_failure(const std::string& what, bool imu, std::uint8_t addres
   }
 }
 
+// The signing timestamps' origin: the system's wall clock (NTP or an RTC on the board) less the
+// monotonic clock the loop reads.
+std::uint64_t unix_usec_at_clock_zero(hal::MonotonicClock& clock) {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  const std::int64_t unix_usec = static_cast<std::int64_t>(now.tv_sec) * 1'000'000 + now.tv_nsec / 1000;
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(0, unix_usec - clock.now() / 1000));
+}
+
 class LinuxBoard final : public HardwareBoard {
  public:
   std::unique_ptr<hal::linux_dev::I2cDevBus> bus;
@@ -81,6 +93,7 @@ class LinuxBoard final : public HardwareBoard {
     fw::Board b;
     b.i2c = bus.get();
     b.clock = &clock;
+    b.unix_usec_at_clock_zero = unix_usec_at_clock_zero(clock);
     for (std::size_t i = 0; i < 2; ++i) {
       b.data_ready[i] = lines[i].get();
       b.servo_pwm[i] = pwm[i].get();
@@ -111,6 +124,7 @@ class Mcp2221Board final : public HardwareBoard {
     fw::Board b;
     b.i2c = bus.get();
     b.clock = &clock;
+    b.unix_usec_at_clock_zero = unix_usec_at_clock_zero(clock);
     return b;  // data ready polled on the clock; servos on the PCA9685 behind the bridge
   }
 

@@ -66,9 +66,15 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
   const auto& g = loop.estimator().gyro_filter();
   const auto& a = loop.estimator().accel_filter();
   out += fmt::format("  filter: gyro {} updates ({} gated, {} recoveries), accel {} updates ({} gated, {} recoveries); "
-                     "commands {} applied, {} refused\n",
+                     "commands {} applied, {} refused, {} unauthenticated ({})\n",
                      g.accepted_updates(), g.rejected_updates(), g.recoveries(), a.accepted_updates(), a.rejected_updates(),
-                     a.recoveries(), loop.commands().counters().applied, loop.commands().counters().refused);
+                     a.recoveries(), loop.commands().counters().applied, loop.commands().counters().refused,
+                     loop.commands().unauthenticated_total(),
+                     loop.commands().checks_signatures()
+                         ? (loop.commands().accepts_unsigned() ? "signed stream; unsigned commands obeyed too"
+                                                               : "signed stream, signed commands only")
+                         : (loop.commands().accepts_unsigned() ? "no signing key: anyone's commands obeyed"
+                                                               : "no signing key: every command refused"));
   if (a.has_landing_angles()) {
     constexpr double kDegPerRad = 180.0 / std::numbers::pi;
     out += fmt::format("  servo landings (beyond the calibrated end points, the current move): servo 1 {:+.3f}° ± {:.3f}°, "

@@ -8,6 +8,7 @@
 #include "fault_option.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/firmware/link_report.hpp"
+#include "driftless/firmware/signing_key_file.hpp"
 #include "driftless/firmware/stream_publisher.hpp"
 
 namespace driftless::app {
@@ -21,6 +22,19 @@ constexpr int kPacedWriteTimeoutMs = 5000;
 fw::UnitConfig load_unit_config(const Options& o) {
   fw::UnitConfig config = cli::unit_config_or_stop(kProgram, o.config_path);
   if (o.baud != 0) config.link.baud = o.baud;
+  if (!o.signing_key_path.empty()) {
+    const fw::SigningKeyLoad key = fw::load_signing_key_file(o.signing_key_path);
+    if (!key.key) throw cli::Stop{cli::kBadInput, "--signing-key: " + key.error};
+    config.link.signing_key = key.key;
+  }
+  // On hardware anyone on the link could otherwise stop the rotation: without a key, commands are
+  // refused unless the configuration accepts unsigned ones on purpose.
+  if (!o.simulated() && !config.link.signing_key && !config.link.accept_unsigned_commands) {
+    config.link.accept_unsigned_commands = false;
+    std::fprintf(stderr,
+                 "driftless: no signing key: commands from the link are refused (give --signing-key or "
+                 "link.signing_key_file; link.accept_unsigned_commands = true obeys anyone's)\n");
+  }
   return config;
 }
 
@@ -62,8 +76,10 @@ Link open_link(const Options& o, const fw::UnitConfig& config) {
   Link link;
   if (o.serial == "none") return link;
   const fw::StreamRates rates = fw::stream_rates_from(config);
-  if (!fw::link_fits(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz, config.link.baud)) {
-    const fw::UnitStreams streams = fw::unit_streams(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz);
+  const bool is_signed = config.link.signing_key.has_value();
+  if (!fw::link_fits(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz, config.link.baud, is_signed)) {
+    const fw::UnitStreams streams =
+        fw::unit_streams(config.estimator.sample_rate_hz, rates, config.link.status_rate_hz, is_signed);
     throw cli::Stop{cli::kBadCommandLine,
                     fmt::format("the stream does not fit {} baud:\n{}Lower link.highres_decimation / link.raw_decimation / "
                                 "link.bias_rate_hz, or raise --baud.",

@@ -7,6 +7,17 @@
 # resolves that include with docs/mavlink/common_subset.xml, which holds exactly the standard
 # messages we use, field for field.
 find_package(EXPAT REQUIRED)
+# SHA-256 for message signing: nettle keeps its state in the caller's struct (no heap). Found by
+# header and library, not pkg-config, so a build whose pkg-config sees nothing still finds it.
+find_path(NETTLE_INCLUDE_DIR nettle/sha2.h)
+find_library(NETTLE_LIBRARY nettle)
+if(NOT NETTLE_INCLUDE_DIR OR NOT NETTLE_LIBRARY)
+  message(FATAL_ERROR "nettle (SHA-256 for MAVLink signing) was not found: install nettle-dev "
+                      "(cmake/debian-packages.txt; for a cross build the board's nettle-dev:ARCH)")
+endif()
+add_library(driftless_nettle INTERFACE)
+target_include_directories(driftless_nettle INTERFACE ${NETTLE_INCLUDE_DIR})
+target_link_libraries(driftless_nettle INTERFACE ${NETTLE_LIBRARY})
 
 add_executable(driftless_mavgen
   generator/mavgen_main.cpp
@@ -38,9 +49,11 @@ add_library(driftless_mavlink
   src/encoder.cpp
   src/parser.cpp
   src/link_budget.cpp
+  src/signing.cpp
   ${DRIFTLESS_MAVLINK_DIALECT_HEADER})
 add_library(driftless::mavlink ALIAS driftless_mavlink)
 target_include_directories(driftless_mavlink PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${DRIFTLESS_MAVLINK_GENERATED_DIR})
+target_link_libraries(driftless_mavlink PUBLIC driftless_nettle)
 driftless_target_options(driftless_mavlink)

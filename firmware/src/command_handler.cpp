@@ -18,6 +18,12 @@ std::uint8_t result_code(mav::MavResult r) { return static_cast<std::uint8_t>(r)
 
 }  // namespace
 
+void CommandHandler::require_signatures(const mav::SigningKey& key, std::uint64_t timestamp) {
+  parser_.set_signing_key(key);
+  has_key_ = true;
+  guard_ = mav::ReplayGuard(timestamp);
+}
+
 void CommandHandler::poll(hal::ByteStream& link, CommandTarget& target, StreamPublisher& publisher) {
   std::array<std::uint8_t, 256> buffer{};
   for (int chunk = 0; chunk < 16; ++chunk) {  // bounded work per loop iteration
@@ -32,6 +38,15 @@ void CommandHandler::poll(hal::ByteStream& link, CommandTarget& target, StreamPu
 void CommandHandler::handle(const mav::Frame& frame, CommandTarget& target, StreamPublisher& publisher) {
   const auto command = mav::decode<mav::msg::CommandLong>(frame);
   if (!command) return;  // other messages (a GCS heartbeat, say) need no action
+  const mav::SignatureVerdict verdict =
+      has_key_ ? mav::judge_signature(frame, guard_) : mav::SignatureVerdict::unsigned_frame;
+  signatures_.count(verdict);
+  const bool authenticated = verdict == mav::SignatureVerdict::accepted ||
+                             (verdict == mav::SignatureVerdict::unsigned_frame && accept_unsigned_);
+  if (!authenticated) {
+    ++counters_.unauthenticated;
+    return;
+  }
   if ((command->target_system != 0 && command->target_system != system_id_) ||
       (command->target_component != 0 && command->target_component != component_id_)) {
     ++counters_.not_for_us;

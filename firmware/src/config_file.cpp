@@ -12,6 +12,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "driftless/firmware/signing_key_file.hpp"
 #include "toml_table_reader.hpp"
 
 namespace driftless::fw {
@@ -102,6 +103,21 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     r.number("status_rate_hz", c.link.status_rate_hz);
     r.integer("system_id", c.link.system_id, 1, 255);
     r.integer("component_id", c.link.component_id, 1, 255);
+    r.integer("signing_link_id", c.link.signing_link_id, 0, 255);
+    if (r.has("accept_unsigned_commands")) {
+      bool accept = false;
+      r.boolean("accept_unsigned_commands", accept);
+      c.link.accept_unsigned_commands = accept;
+    }
+    r.text("signing_key_file", c.link.signing_key_file);
+    if (!c.link.signing_key_file.empty()) {
+      const std::filesystem::path named(c.link.signing_key_file);
+      if (named.is_relative())
+        c.link.signing_key_file = (std::filesystem::path(file).parent_path() / named).lexically_normal().string();
+      const SigningKeyLoad key = load_signing_key_file(c.link.signing_key_file);
+      if (key.key) c.link.signing_key = key.key;
+      else issues.push_back({file, r.line("signing_key_file"), "link.signing_key_file", key.error});
+    }
   });
   section("calibration", [&](TableReader& r) {
     r.text("file", c.calibration.file);

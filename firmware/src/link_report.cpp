@@ -13,7 +13,7 @@ std::string describe_link_budget(std::span<const mav::Stream> streams, std::uint
     const mav::Stream& s = streams[i];
     if (s.message == nullptr) continue;
     text += fmt::format("  {:<22} {:7.1f} Hz x {:3d} B = {:8.0f} B/s (alone up to {:.1f} Hz)\n", s.message->name,
-                        s.rate_hz, mav::worst_case_frame_bytes(*s.message), mav::stream_bytes_per_s(s),
+                        s.rate_hz, mav::worst_case_frame_bytes(*s.message, s.is_signed), mav::stream_bytes_per_s(s),
                         mav::max_rate_hz(streams, i, baud_rate, max_utilisation));
   }
   text += fmt::format("  total {:.0f} B/s of {:.0f} B/s at {} baud ({:.0f}% used, limit {:.0f}%): ",

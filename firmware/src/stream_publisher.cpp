@@ -60,18 +60,18 @@ StreamRates stream_rates_from(const UnitConfig& config) {
   return r;
 }
 
-UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz) {
+UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, bool is_signed) {
   return {{
-      {&mav::msg::Heartbeat::info, 1.0},
-      {&mav::msg::HighresImu::info, per_second(sample_rate_hz, rates.highres_decimation)},
-      {&mav::msg::DriftlessRawSample::info, per_second(sample_rate_hz, rates.raw_decimation)},
-      {&mav::msg::DriftlessBias::info, per_second(sample_rate_hz, rates.bias_decimation)},
-      {&mav::msg::DriftlessStatus::info, status_rate_hz},
+      {&mav::msg::Heartbeat::info, 1.0, is_signed},
+      {&mav::msg::HighresImu::info, per_second(sample_rate_hz, rates.highres_decimation), is_signed},
+      {&mav::msg::DriftlessRawSample::info, per_second(sample_rate_hz, rates.raw_decimation), is_signed},
+      {&mav::msg::DriftlessBias::info, per_second(sample_rate_hz, rates.bias_decimation), is_signed},
+      {&mav::msg::DriftlessStatus::info, status_rate_hz, is_signed},
   }};
 }
 
-bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud) {
-  return mav::evaluate_link(unit_streams(sample_rate_hz, rates, status_rate_hz), static_cast<std::uint32_t>(baud)).fits;
+bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud, bool is_signed) {
+  return mav::evaluate_link(unit_streams(sample_rate_hz, rates, status_rate_hz, is_signed), static_cast<std::uint32_t>(baud)).fits;
 }
 
 StreamPublisher::StreamPublisher(const UnitConfig& config, TxQueue* tx)
@@ -178,6 +178,8 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.servo_uncommanded_motions = health.servo_uncommanded_motions;
     m.servo_misplacements = health.servo_misplacements;
     m.servos_held_out = health.servos_held_out;
+    m.signing = health.signing;
+    m.rx_unauthenticated_commands = health.rx_unauthenticated_commands;
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

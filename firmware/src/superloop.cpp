@@ -44,6 +44,18 @@ Superloop::Superloop(const Board& board, const UnitConfig& config)
   for (int i = 0; i < 2; ++i) {
     imu_[static_cast<std::size_t>(i)] = std::make_unique<drv::Mpu6050>(*board_.i2c, *board_.clock, mpu6050_settings(config_, i));
   }
+  const std::uint64_t now = signing_time();
+  if (config_.link.signing_key) {
+    publisher_.enable_signing(*config_.link.signing_key, config_.link.signing_link_id, now);
+    commands_.require_signatures(*config_.link.signing_key, now);
+  }
+  commands_.set_accept_unsigned(config_.link.accept_unsigned_commands.value_or(!config_.link.signing_key.has_value()));
+}
+
+std::uint64_t Superloop::signing_time() const {
+  const hal::TimeNs now = board_.clock->now();
+  return mav::signing_timestamp_from_unix_usec(board_.unix_usec_at_clock_zero +
+                                               static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, now) / 1000));
 }
 
 bool Superloop::start(std::string& error) {
@@ -119,10 +131,17 @@ void Superloop::iterate() {
 
   const hal::TimeNs now = board_.clock->now();
   const auto now_usec = static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, now - boot_ns_) / 1000);
+  if (publisher_.signing() || commands_.checks_signatures()) {
+    const std::uint64_t signing_now = signing_time();
+    publisher_.set_signing_time(signing_now);
+    commands_.advance_signing_time(signing_now);
+  }
   publisher_.publish_periodic(now_usec, estimator_, health(), counters_, last_output_flags_);
   if (board_.link != nullptr) {
     tx_.flush(*board_.link);
     commands_.poll(*board_.link, *this, publisher_);
+    // The spec: a newer timestamp accepted from the laptop becomes the unit's own.
+    publisher_.set_signing_time(commands_.signing_time());
   }
   if (board_.clock->now() - woke > period_ns_) ++counters_.overruns;
 }
@@ -281,6 +300,8 @@ UnitHealth Superloop::health() const {
   const mav::ParserStats& rx = commands_.parser_stats();
   h.rx_bad_frames = static_cast<std::uint32_t>(rx.crc_errors + rx.length_errors + rx.incompatible_frames);
   h.rx_unknown_messages = static_cast<std::uint32_t>(rx.unknown_messages);
+  h.rx_unauthenticated_commands = commands_.unauthenticated_total();
+  h.signing = static_cast<std::uint8_t>((publisher_.signing() ? 1u : 0u) | (commands_.accepts_unsigned() ? 0u : 2u));
   h.calibration_id = estimator_.config().calibration_id;
   const auto& watch = estimator_.servo_watch();
   for (int i = 0; i < 2; ++i) {
@@ -296,7 +317,8 @@ UnitHealth Superloop::health() const {
 }
 
 bool Superloop::set_stream_rates(const StreamRates& rates) {
-  if (board_.link != nullptr && !link_fits(config_.estimator.sample_rate_hz, rates, config_.link.status_rate_hz, config_.link.baud))
+  if (board_.link != nullptr && !link_fits(config_.estimator.sample_rate_hz, rates, config_.link.status_rate_hz, config_.link.baud,
+                                               publisher_.signing()))
     return false;
   publisher_.set_rates(rates);
   return true;

@@ -16,6 +16,9 @@ class LaptopLink final : public hal::ByteStream {
  public:
   hal::StreamResult write(std::span<const std::uint8_t> bytes) override {
     parser.feed(bytes, [&](const mav::Frame& f) {
+      if (f.is_signed()) ++signed_frames;
+      if (f.signature_verified) ++verified_frames;
+      if (auto status = mav::decode<mav::msg::DriftlessStatus>(f)) last_status = *status;
       if (auto ack = mav::decode<mav::msg::CommandAck>(f)) acks.push_back(*ack);
       if (auto heartbeat = mav::decode<mav::msg::Heartbeat>(f)) heartbeats.push_back({f.system_id, f.component_id, *heartbeat});
     });
@@ -38,6 +41,9 @@ class LaptopLink final : public hal::ByteStream {
 
   mav::Encoder gcs{255, 190};
   mav::Parser parser;
+  std::uint64_t signed_frames = 0;
+  std::uint64_t verified_frames = 0;
+  mav::msg::DriftlessStatus last_status;
   std::deque<std::uint8_t> to_unit;
   std::vector<mav::msg::CommandAck> acks;
   struct SeenHeartbeat {
@@ -141,6 +147,72 @@ TEST(FirmwareCommands, AppliedAnsweredAndGarbageCountedNotFatal) {
   EXPECT_EQ(run.loop->commands().counters().not_for_us, 1u);
   EXPECT_GT(run.loop->commands().parser_stats().bytes_dropped, 0u);  // the torn frame, counted
   EXPECT_EQ(link.parser.stats().crc_errors, 0u);                     // and the unit's stream unharmed
+}
+
+constexpr mav::SigningKey unit_key{0x5e, 0x11, 0x0a, 0x42, 0x9c, 0x07, 0xd3, 0x18, 0x61, 0xfa, 0x2b,
+                                   0x80, 0x33, 0x4d, 0x95, 0xe6, 0x0c, 0x7f, 0x21, 0xb8, 0x44, 0x19,
+                                   0xa6, 0xcd, 0x58, 0x02, 0xee, 0x73, 0x3a, 0x90, 0x6b, 0xd1};
+
+// With a key the unit signs every frame, obeys only commands signed with it and newer than the
+// last from their stream, and counts what it refuses.
+TEST(FirmwareCommands, WithASigningKeyOnlySignedCommandsAreObeyed) {
+  LaptopLink link;
+  link.parser.set_signing_key(unit_key);
+  fw::UnitConfig config;
+  config.link.signing_key = unit_key;
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), config, 6, &link);
+  ASSERT_TRUE(run.start()) << run.last_error;
+  run.run_for(3.0);
+  EXPECT_GT(link.signed_frames, 500u);
+  EXPECT_EQ(link.verified_frames, link.signed_frames);
+  EXPECT_EQ(link.parser.stats().frames_ok, link.signed_frames);  // every frame signed
+  EXPECT_EQ(link.parser.stats().signature_errors, 0u);
+  EXPECT_EQ(link.last_status.signing, 3);  // stream signed, unsigned commands refused
+
+  // Unsigned, and signed with another key: not obeyed, not answered, counted.
+  link.send(command(mav::DriftlessCommand::stop_rotation));
+  mav::SigningKey stranger = unit_key;
+  stranger[0] ^= 1;
+  mav::Encoder intruder(255, 190);
+  intruder.enable_signing(stranger, 0, 1);
+  std::array<std::uint8_t, mav::max_frame_length_v2> frame{};
+  std::size_t n = intruder.encode(command(mav::DriftlessCommand::stop_rotation), frame);
+  link.to_unit.insert(link.to_unit.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(n));
+  run.run_for(1.5);
+  EXPECT_TRUE(run.loop->rotation_enabled());
+  EXPECT_TRUE(link.acks.empty());
+  EXPECT_EQ(link.last_status.rx_unauthenticated_commands, 2u);
+
+  // Signed with the key: obeyed. The same frame sent again (a replay): refused.
+  link.gcs.enable_signing(unit_key, 0, mav::signing_timestamp_from_unix_usec(1'767'225'600'000'000));
+  n = link.gcs.encode(command(mav::DriftlessCommand::stop_rotation), frame);
+  link.to_unit.insert(link.to_unit.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(n));
+  run.run_for(0.5);
+  EXPECT_FALSE(run.loop->rotation_enabled());
+  ASSERT_EQ(link.acks.size(), 1u);
+  run.loop->set_rotation_enabled(true);
+  link.to_unit.insert(link.to_unit.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(n));
+  run.run_for(1.5);
+  EXPECT_TRUE(run.loop->rotation_enabled());
+  EXPECT_EQ(link.acks.size(), 1u);
+  EXPECT_EQ(run.loop->commands().signatures().replayed, 1u);
+  EXPECT_EQ(link.last_status.rx_unauthenticated_commands, 3u);
+}
+
+// A unit told to refuse unsigned commands without having a key (hardware without one) obeys none.
+TEST(FirmwareCommands, RefusingUnsignedCommandsWithoutAKeyObeysNone) {
+  LaptopLink link;
+  fw::UnitConfig config;
+  config.link.accept_unsigned_commands = false;
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), config, 6, &link);
+  ASSERT_TRUE(run.start()) << run.last_error;
+  link.send(command(mav::DriftlessCommand::stop_rotation));
+  run.run_for(1.5);
+  EXPECT_TRUE(run.loop->rotation_enabled());
+  EXPECT_TRUE(link.acks.empty());
+  EXPECT_EQ(link.last_status.signing, 2);
+  EXPECT_EQ(link.last_status.rx_unauthenticated_commands, 1u);
+  EXPECT_EQ(link.signed_frames, 0u);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "driftless/firmware/config_file.hpp"
+#include "driftless/firmware/signing_key_file.hpp"
 
 namespace driftless::fw {
 namespace {
@@ -159,6 +162,49 @@ TEST(FirmwareConfigFile, MissingFileIsAClearError) {
   EXPECT_FALSE(load.config.has_value());
   ASSERT_EQ(load.issues.size(), 1u);
   EXPECT_NE(format_issue(load.issues[0]).find("cannot be read"), std::string::npos);
+}
+
+TEST(FirmwareConfigFile, TheSigningKeyFileIsReadBesideTheConfigurationAndRefusedWhenWrong) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "driftless_signing_key_test";
+  std::filesystem::create_directories(dir);
+  const std::string key_hex = "00112233445566778899aabbccddeeff0123456789abcdef0011223344556677";
+  std::ofstream(dir / "unit.key") << "# made for the test\n" << key_hex << "\n";
+  std::ofstream(dir / "short.key") << "0011\n";
+  const std::string config_path = (dir / "unit.toml").string();
+
+  const ConfigLoad load = load_config_text("[link]\nsigning_key_file = \"unit.key\"\nsigning_link_id = 4\n", config_path);
+  ASSERT_TRUE(load.config.has_value()) << (load.issues.empty() ? "" : format_issue(load.issues[0]));
+  ASSERT_TRUE(load.config->link.signing_key.has_value());
+  EXPECT_EQ(*load.config->link.signing_key, *mav::parse_signing_key_hex(key_hex));
+  EXPECT_EQ(load.config->link.signing_link_id, 4);
+  EXPECT_FALSE(load.config->link.accept_unsigned_commands.has_value());
+
+  const ConfigLoad missing = load_config_text("[link]\nbaud = 115200\nsigning_key_file = \"absent.key\"\n", config_path);
+  EXPECT_FALSE(missing.config.has_value());
+  const ConfigIssue* issue = find_issue(missing, "link.signing_key_file");
+  ASSERT_NE(issue, nullptr);
+  EXPECT_EQ(issue->line, 3);
+  EXPECT_NE(issue->message.find("cannot read the signing key file"), std::string::npos) << issue->message;
+
+  const ConfigLoad short_key = load_config_text("[link]\nsigning_key_file = \"short.key\"\n", config_path);
+  ASSERT_NE(find_issue(short_key, "link.signing_key_file"), nullptr);
+  EXPECT_NE(find_issue(short_key, "link.signing_key_file")->message.find("64 hexadecimal digits expected, the line has 4"),
+            std::string::npos);
+
+  const ConfigLoad accept = load_config_text("[link]\naccept_unsigned_commands = true\n", config_path);
+  ASSERT_TRUE(accept.config.has_value());
+  EXPECT_EQ(accept.config->link.accept_unsigned_commands, std::optional<bool>(true));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FirmwareConfigFile, ASigningKeyTextHoldsExactlyOneKeyLine) {
+  EXPECT_TRUE(parse_signing_key_text("\n# comment\n  00112233445566778899aabbccddeeff0123456789abcdef0011223344556677  \r\n").key);
+  EXPECT_NE(parse_signing_key_text("").error.find("holds no key"), std::string::npos);
+  EXPECT_NE(parse_signing_key_text("00112233445566778899aabbccddeeff0123456789abcdef0011223344556677\n"
+                                   "00112233445566778899aabbccddeeff0123456789abcdef0011223344556677\n")
+                .error.find("more than one"),
+            std::string::npos);
+  EXPECT_NE(parse_signing_key_text(std::string(64, '0')).error.find("not all zero"), std::string::npos);
 }
 
 }  // namespace

@@ -30,6 +30,12 @@ class CommandLink final : public hal::ByteStream {
     Frame& f = frames_.at(count_++);
     f.length = gcs_.encode(command, f.bytes);
   }
+  void sign_with(const mav::SigningKey& key, std::uint64_t timestamp) { gcs_.enable_signing(key, 0, timestamp); }
+  void queue_unsigned(const mav::msg::CommandLong& command) {
+    mav::Encoder plain(255, 190);
+    Frame& f = frames_.at(count_++);
+    f.length = plain.encode(command, f.bytes);
+  }
   // Lets the unit read the next queued frame.
   void release_one() { ++released_; }
   std::size_t delivered() const { return next_; }
@@ -55,6 +61,14 @@ mav::msg::CommandLong command(mav::DriftlessCommand c, float p1 = 0, float p2 = 
   m.param1 = p1;
   m.param2 = p2;
   return m;
+}
+
+// Lets the unit read the queued commands one at a time, two seconds of loop apart.
+void hand_over_one_by_one(CommandLink& link, SimRun& run) {
+  for (std::size_t k = 0; k < link.queued(); ++k) {
+    link.release_one();
+    run.run_for(2.0);
+  }
 }
 
 TEST(FirmwareLoopAllocation, IterationsAfterStartAllocateNothing) {
@@ -90,16 +104,41 @@ TEST(FirmwareLoopAllocation, CommandsFromTheLaptopAllocateNothing) {
   ASSERT_TRUE(run.start()) << run.last_error;
   run.run_for(12.0);
   const long before = allocation_count();
-  for (std::size_t k = 0; k < link.queued(); ++k) {
-    link.release_one();
-    run.run_for(2.0);
-  }
+  hand_over_one_by_one(link, run);
   const long after = allocation_count();
   EXPECT_EQ(after - before, 0) << "allocations while " << link.queued() << " commands were handled";
   EXPECT_EQ(link.delivered(), link.queued());
   const auto& c = run.loop->commands().counters();
   EXPECT_EQ(c.applied + c.refused, link.queued());
   EXPECT_EQ(c.refused, 2u);
+}
+
+// Signing every frame sent and checking every command received allocates nothing either.
+TEST(FirmwareLoopAllocation, SignedStreamAndSignedCommandsAllocateNothing) {
+  auto unit = SimRun::scenario("lab", sim::UnitPreset::datasheet);
+  unit.truth_capacity = 16;
+  mav::SigningKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(3 * i + 1);
+  fw::UnitConfig config;
+  config.link.signing_key = key;
+  CommandLink link;
+  link.sign_with(key, mav::signing_timestamp_from_unix_usec(1'767'225'700'000'000));
+  using C = mav::DriftlessCommand;
+  link.queue(command(C::stop_rotation));
+  link.queue(command(C::start_rotation));
+  link.queue_unsigned(command(C::reset_filter));  // refused: unsigned
+  link.queue(command(C::set_highres_imu_decimation, 2));
+  SimRun run(unit, config, 9, &link);
+  ASSERT_TRUE(run.start()) << run.last_error;
+  run.run_for(12.0);
+  const long before = allocation_count();
+  hand_over_one_by_one(link, run);
+  run.run_for(20.0);
+  const long after = allocation_count();
+  EXPECT_EQ(after - before, 0) << "allocations in 28 s of a signed stream with signed commands";
+  EXPECT_TRUE(run.loop->publisher().signing());
+  EXPECT_EQ(run.loop->commands().counters().applied, 3u);
+  EXPECT_EQ(run.loop->commands().counters().unauthenticated, 1u);
 }
 
 }  // namespace

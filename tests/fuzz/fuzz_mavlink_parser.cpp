@@ -5,7 +5,9 @@
 // frame is ever reported whose CRC does not verify, and none waits for bytes its CRC does not
 // cover. The clean frame
 // must come out unless a delivered frame really overlaps it; feeding byte by byte and all at once
-// must agree on frames and counters.
+// must agree on frames and counters. A parser holding a signing key, on the same bytes and a
+// clean signed frame after them, delivers no signed frame whose signature does not verify, and
+// its byte-wise and whole-buffer feeding agree too.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
 #include "driftless/mavlink/parser.hpp"
+#include "driftless/mavlink/signing.hpp"
 #include "fuzz_check.hpp"
 
 namespace {
@@ -128,5 +131,38 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < frames.size(); ++i)
     FUZZ_CHECK(same_frame(frames[i], delivered[i].frame), "byte-wise and whole-buffer frames agree");
   FUZZ_CHECK(same_stats(whole.stats(), byte_wise.stats()), "byte-wise and whole-buffer counters agree");
+
+  SigningKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(0xA5 ^ (7 * i));
+  Encoder signer(42, 18);
+  signer.enable_signing(key, 3, 123456789);
+  std::vector<std::uint8_t> signed_clean(max_frame_length_v2);
+  signed_clean.resize(signer.encode(heartbeat, signed_clean));
+  stream.insert(stream.end(), signed_clean.begin(), signed_clean.end());
+  std::vector<Frame> keyed_whole;
+  std::vector<Frame> keyed_bytes;
+  Parser keyed;
+  keyed.set_signing_key(key);
+  keyed.feed(std::span<const std::uint8_t>(stream), [&](const Frame& f) { keyed_whole.push_back(f); });
+  keyed.finish([&](const Frame& f) { keyed_whole.push_back(f); });
+  Parser keyed_byte_wise;
+  keyed_byte_wise.set_signing_key(key);
+  for (const std::uint8_t byte : stream) keyed_byte_wise.feed(byte, [&](const Frame& f) { keyed_bytes.push_back(f); });
+  keyed_byte_wise.finish([&](const Frame& f) { keyed_bytes.push_back(f); });
+  FUZZ_CHECK(keyed_whole.size() == keyed_bytes.size(), "keyed: byte-wise and whole-buffer feeding deliver the same frames");
+  bool signed_clean_seen = false;
+  for (std::size_t i = 0; i < keyed_whole.size(); ++i) {
+    const Frame& f = keyed_whole[i];
+    FUZZ_CHECK(i >= keyed_bytes.size() || same_frame(f, keyed_bytes[i]), "keyed: byte-wise and whole-buffer frames agree");
+    if (!f.is_signed()) continue;
+    FUZZ_CHECK(f.signature_verified, "a keyed parser delivers no signed frame it did not verify");
+    const std::vector<std::uint8_t> bytes = serialised(f, *find_message(dialect_messages, f.message_id));
+    FUZZ_CHECK(compute_signature(key, bytes, f.signing_link_id, f.signing_timestamp) == f.signature,
+               "a delivered signature matches the frame and the key");
+    if (f.system_id == 42 && f.component_id == 18 && f.signing_timestamp == 123456789) signed_clean_seen = true;
+  }
+  FUZZ_CHECK(keyed.pending_bytes() == 0, "keyed: finish() leaves the parser empty");
+  // The signed frame comes last; only a frame reaching into it could have hidden it.
+  if (!signed_clean_seen) FUZZ_CHECK(keyed.stats().frames_ok > 0, "the clean signed frame is lost only behind another frame");
   return 0;
 }

@@ -8,6 +8,7 @@ driftless_add_gtest(mavlink_tests
     test_parser_corruption.cpp
     test_tlog.cpp
     test_link_budget.cpp
+    test_signing.cpp
   LIBS driftless::mavlink driftless::recording
   LABELS mavlink)
 target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -89,6 +89,22 @@ Readable.from([fs.readFileSync(streamFile)])
     if (packets.length !== expected.frames.length) {
       fail(`decoded ${packets.length} frames, sent ${expected.frames.length}`);
     }
+    // A signed stream: node-mavlink's own signature check must pass on every frame, with link ids
+    // and timestamps rising per stream as the spec asks.
+    let signaturesChecked = 0;
+    if (expected.signing_key) {
+      const key = Buffer.from(expected.signing_key, 'hex');
+      const lastTimestamp = new Map();
+      packets.forEach((packet, i) => {
+        if (!packet.signature) return fail(`frame ${i}: not signed`);
+        if (!packet.signature.matches(key)) return fail(`frame ${i}: node-mavlink finds the signature wrong`);
+        const stream = `${packet.header.sysid}/${packet.header.compid}/${packet.signature.linkId}`;
+        const ts = packet.signature.timestamp;
+        if (lastTimestamp.has(stream) && ts <= lastTimestamp.get(stream)) fail(`frame ${i}: timestamp ${ts} not rising`);
+        lastTimestamp.set(stream, ts);
+        ++signaturesChecked;
+      });
+    }
     let checkedFields = 0;
     const count = Math.min(packets.length, expected.frames.length);
     for (let i = 0; i < count; ++i) {
@@ -115,5 +131,6 @@ Readable.from([fs.readFileSync(streamFile)])
       process.exit(1);
     }
     console.log(`node-mavlink decoded ${packets.length} frames; ${checkedFields} HEARTBEAT/HIGHRES_IMU fields match; ` +
-                `CRC_EXTRA and length of ${definitionsChecked} messages agree with mavlink-mappings-gen`);
+                `CRC_EXTRA and length of ${definitionsChecked} messages agree with mavlink-mappings-gen` +
+                (expected.signing_key ? `; ${signaturesChecked} signatures verified` : ''));
   });

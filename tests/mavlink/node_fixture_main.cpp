@@ -2,9 +2,10 @@
 // decoder check (node_decode_check.cjs, run by the MavlinkNodeDecode test).
 //
 //   mavlink_node_fixture OUT_DIR                   ->  OUT_DIR/stream.bin, OUT_DIR/expected.json
-//   mavlink_node_fixture OUT_DIR --from-tlog FILE  ->  the same for the frames a recording holds
-//     (the firmware's own stream: the values it sent are read back with our decoder, whose
-//     bytes the published-frame tests pin down).
+//   mavlink_node_fixture OUT_DIR --from-tlog FILE [--signing-key-hex HEX]  ->  the same for the
+//     frames a recording holds (the firmware's own stream: the values it sent are read back with
+//     our decoder, whose bytes the published-frame tests pin down); with the key, expected.json
+//     names it and node-mavlink must find every frame signed with it.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -65,11 +66,15 @@ class Fixture {
                                    fields_json));
   }
 
+  std::string signing_key_hex;
+
   void write(const std::string& dir) const {
     std::ofstream bin(dir + "/stream.bin", std::ios::binary | std::ios::trunc);
     bin.write(reinterpret_cast<const char*>(stream_.data()), static_cast<std::streamsize>(stream_.size()));
     std::ofstream json(dir + "/expected.json", std::ios::trunc);
-    json << "{\n  \"messages\": {\n";
+    json << "{\n";
+    if (!signing_key_hex.empty()) json << "  \"signing_key\": \"" << signing_key_hex << "\",\n";
+    json << "  \"messages\": {\n";
     for (std::size_t i = 0; i < dialect_messages.size(); ++i) {
       const MessageInfo& m = dialect_messages[i];
       json << fmt::format(R"(    "{}": {{"name": "{}", "crc_extra": {}, "max_payload_length": {}}}{})", m.id, m.name,
@@ -110,11 +115,12 @@ msg::HighresImu imu_sample(int i) {
 
 }  // namespace
 
-int from_tlog(const std::string& out_dir, const std::string& tlog_path) {
+int from_tlog(const std::string& out_dir, const std::string& tlog_path, const std::string& signing_key_hex) {
   std::ifstream in(tlog_path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + tlog_path);
   TlogReader reader(in);
   Fixture fixture;
+  fixture.signing_key_hex = signing_key_hex;
   TlogRecord record;
   std::size_t frames = 0;
   for (;;) {
@@ -130,16 +136,16 @@ int from_tlog(const std::string& out_dir, const std::string& tlog_path) {
 }
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::string(argv[2]) == "--from-tlog") {
+  if ((argc == 4 || (argc == 6 && std::string(argv[4]) == "--signing-key-hex")) && std::string(argv[2]) == "--from-tlog") {
     try {
-      return from_tlog(argv[1], argv[3]);
+      return from_tlog(argv[1], argv[3], argc == 6 ? argv[5] : "");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mavlink_node_fixture: %s\n", e.what());
       return 1;
     }
   }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: mavlink_node_fixture OUT_DIR [--from-tlog FILE.tlog]\n");
+    std::fprintf(stderr, "usage: mavlink_node_fixture OUT_DIR [--from-tlog FILE.tlog [--signing-key-hex HEX]]\n");
     return 2;
   }
   try {

@@ -37,13 +37,17 @@ endif()
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(fixture_args ${WORK_DIR})
 if(DEFINED FIRMWARE)
-  # The firmware's own stream: a short simulated run recorded as a tlog.
+  # The firmware's own stream: a short simulated run recorded as a tlog, every frame signed, so that
+  # node-mavlink checks our signatures too.
+  set(signing_key_hex 6b2f0e91c4d83a57e10f9b26d4c8a3f17e05b9d2c6a1f48e3b70d5c29a8e1f64)
+  file(WRITE ${WORK_DIR}/signing.key "${signing_key_hex}\n")
   execute_process(COMMAND ${LAUNCHER} ${FIRMWARE} --scenario lab --uncalibrated --duration 20 --seed 4 --quiet --record ${WORK_DIR}/firmware.tlog
+                          --signing-key ${WORK_DIR}/signing.key
                   RESULT_VARIABLE firmware_result OUTPUT_QUIET)
   if(NOT firmware_result EQUAL 0)
     message(FATAL_ERROR "driftless --record failed (${firmware_result})")
   endif()
-  list(APPEND fixture_args --from-tlog ${WORK_DIR}/firmware.tlog)
+  list(APPEND fixture_args --from-tlog ${WORK_DIR}/firmware.tlog --signing-key-hex ${signing_key_hex})
 endif()
 execute_process(COMMAND ${LAUNCHER} ${FIXTURE} ${fixture_args} RESULT_VARIABLE fixture_result)
 if(NOT fixture_result EQUAL 0)

@@ -103,7 +103,11 @@ Outcome run_damaged_stream(std::uint64_t seed, std::size_t frame_count, bool byt
 
   // Random small payloads can repeat, so clean frames are counted per key. A damaged frame can
   // still arrive intact when the damage happens to rebuild it (its lost start byte supplied by the
-  // garbage or frame before it), so accepting any frame as sent is correct, not a false frame.
+  // garbage or frame before it, or its lost last byte by the start byte of the frame after it),
+  // so accepting any frame as sent is correct, not a false frame. In the second case the frame
+  // after it has lost its start byte to it and cannot be told from noise: a byte stream without
+  // framing cannot give both, so such a loss is paid for by a rebuilt frame (clean_lost is at
+  // most rebuilt_damaged).
   std::set<FrameKey> sent_keys;
   std::map<FrameKey, std::size_t> clean;
   std::size_t clean_sent = 0;
@@ -147,18 +151,24 @@ TEST(MavlinkParserCorruption, NoFalseFrameAndNoCleanFrameLost) {
     SCOPED_TRACE(seed);
     const Outcome outcome = run_damaged_stream(seed, 3000, false);
     EXPECT_EQ(outcome.false_frames, 0U);
-    EXPECT_EQ(outcome.clean_lost, 0U);
+    EXPECT_LE(outcome.clean_lost, outcome.rebuilt_damaged);
     EXPECT_GT(outcome.clean_sent, 2000U);  // the test really exercised a mostly clean stream
-    EXPECT_EQ(outcome.accepted, outcome.clean_sent + outcome.rebuilt_damaged);
+    EXPECT_EQ(outcome.accepted, outcome.clean_sent - outcome.clean_lost + outcome.rebuilt_damaged);
     EXPECT_LT(outcome.rebuilt_damaged, 5U);
   }
 }
 
 TEST(MavlinkParserCorruption, ByteAtATimeFeedingGivesTheSameResult) {
-  const Outcome outcome = run_damaged_stream(7, 1500, true);
-  EXPECT_EQ(outcome.false_frames, 0U);
-  EXPECT_EQ(outcome.clean_lost, 0U);
-  EXPECT_EQ(outcome.accepted, outcome.clean_sent + outcome.rebuilt_damaged);
+  for (const std::uint64_t seed : {7ULL, 8ULL}) {
+    SCOPED_TRACE(seed);
+    const Outcome bulk = run_damaged_stream(seed, 1500, false);
+    const Outcome outcome = run_damaged_stream(seed, 1500, true);
+    EXPECT_EQ(outcome.false_frames, 0U);
+    EXPECT_LE(outcome.clean_lost, outcome.rebuilt_damaged);
+    EXPECT_EQ(outcome.accepted, outcome.clean_sent - outcome.clean_lost + outcome.rebuilt_damaged);
+    EXPECT_EQ(outcome.accepted, bulk.accepted);
+    EXPECT_EQ(outcome.clean_lost, bulk.clean_lost);
+  }
 }
 
 TEST(MavlinkParserCorruption, StatsAccountForTheDamage) {

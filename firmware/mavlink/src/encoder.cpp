@@ -19,14 +19,14 @@ std::size_t Encoder::encode_payload(const MessageInfo& info, std::span<const std
     return 0;
   }
   const std::size_t length = truncated_length(payload);
-  const std::size_t total = frame_length_v2(length);
+  const std::size_t total = frame_length_v2(length, signing_);
   if (out.size() < total) {
     ++frames_refused_;
     return 0;
   }
   out[0] = magic_v2;
   out[1] = static_cast<std::uint8_t>(length);
-  out[2] = 0;  // incompat flags: unsigned
+  out[2] = signing_ ? incompat_flag_signed : 0;
   out[3] = 0;  // compat flags
   out[4] = sequence_;
   out[5] = system_id_;
@@ -43,9 +43,25 @@ std::size_t Encoder::encode_payload(const MessageInfo& info, std::span<const std
   out[header_length_v2 + length] = static_cast<std::uint8_t>(checksum & 0xFF);
   out[header_length_v2 + length + 1] = static_cast<std::uint8_t>(checksum >> 8);
 
+  if (signing_) {
+    const std::size_t checked = header_length_v2 + length + checksum_length;
+    SignatureTrailer trailer;
+    trailer.link_id = link_id_;
+    trailer.timestamp = std::max(signing_clock_, last_timestamp_ + 1);
+    trailer.value = compute_signature(key_, out.first(checked), link_id_, trailer.timestamp);
+    write_trailer(trailer, out.subspan(checked).first<signature_length>());
+    last_timestamp_ = trailer.timestamp;
+  }
   sequence_ = static_cast<std::uint8_t>(sequence_ + 1);
   ++frames_encoded_;
   return total;
+}
+
+void Encoder::enable_signing(const SigningKey& key, std::uint8_t link_id, std::uint64_t timestamp) {
+  signing_ = true;
+  key_ = key;
+  link_id_ = link_id;
+  signing_clock_ = std::max(signing_clock_, timestamp);
 }
 
 }  // namespace driftless::mav

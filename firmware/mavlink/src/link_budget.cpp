@@ -8,11 +8,11 @@ namespace driftless::mav {
 
 double stream_bytes_per_s(const Stream& stream) {
   if (stream.message == nullptr || stream.rate_hz <= 0.0) return 0.0;
-  return static_cast<double>(worst_case_frame_bytes(*stream.message)) * stream.rate_hz;
+  return static_cast<double>(worst_case_frame_bytes(*stream.message, stream.is_signed)) * stream.rate_hz;
 }
 
-std::size_t worst_case_frame_bytes(const MessageInfo& message) {
-  return frame_length_v2(message.max_payload_length);
+std::size_t worst_case_frame_bytes(const MessageInfo& message, bool is_signed) {
+  return frame_length_v2(message.max_payload_length, is_signed);
 }
 
 LinkBudget evaluate_link(std::span<const Stream> streams, std::uint32_t baud_rate, double max_utilisation) {
@@ -36,7 +36,7 @@ double max_rate_hz(std::span<const Stream> streams, std::size_t index, std::uint
   const double usable = static_cast<double>(baud_rate) / bits_per_byte_8n1 * std::clamp(max_utilisation, 0.0, 1.0);
   const double spare = usable - others;
   if (spare <= 0.0) return 0.0;
-  return spare / static_cast<double>(worst_case_frame_bytes(*streams[index].message));
+  return spare / static_cast<double>(worst_case_frame_bytes(*streams[index].message, streams[index].is_signed));
 }
 
 }  // namespace driftless::mav

@@ -114,6 +114,22 @@ bool Parser::extract(Frame& out) {
       consume_front(checked_length);
       continue;
     }
+    const bool verify = is_signed && has_key_;
+    SignatureTrailer trailer;
+    if (verify) {
+      if (size_ < total) {
+        if (!end_of_stream_) return false;
+        drop_front(1);  // its signature cut off by the end of the stream
+        continue;
+      }
+      trailer = read_trailer(std::span<const std::uint8_t>(buffer_).subspan(checked_length).first<signature_length>());
+      const SignatureValue expected = compute_signature(
+          key_, std::span<const std::uint8_t>(buffer_).first(checked_length), trailer.link_id, trailer.timestamp);
+      if (expected != trailer.value) {
+        reject_candidate(stats_.signature_errors);
+        continue;
+      }
+    }
 
     out.incompat_flags = incompat_flags;
     out.compat_flags = buffer_[3];
@@ -124,11 +140,15 @@ bool Parser::extract(Frame& out) {
     out.payload_length = static_cast<std::uint8_t>(payload_length);
     out.payload.fill(0);  // zero-extension of a truncated payload
     std::copy_n(buffer_.begin() + static_cast<std::ptrdiff_t>(header_length), payload_length, out.payload.begin());
-    consume_front(checked_length);
-    // The signature is not verified, so it may as well be the next frame (a sender that sets the
-    // flag and sends none, or noise whose CRC matched by chance): it is searched like any byte,
-    // only not counted as dropped.
-    if (is_signed) unverified_bytes_ = std::max(unverified_bytes_, signature_length);
+    out.signature_verified = verify;
+    out.signing_link_id = verify ? trailer.link_id : 0;
+    out.signing_timestamp = verify ? trailer.timestamp : 0;
+    out.signature = verify ? trailer.value : SignatureValue{};
+    consume_front(verify ? total : checked_length);
+    // An unverified signature may as well be the next frame (a sender that sets the flag and sends
+    // none, or noise whose CRC matched by chance): it is searched like any byte, only not counted
+    // as dropped.
+    if (is_signed && !verify) unverified_bytes_ = std::max(unverified_bytes_, signature_length);
     ++stats_.frames_ok;
     if (is_signed) ++stats_.signed_frames;
     track_sequence(out);

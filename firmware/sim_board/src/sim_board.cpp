@@ -36,6 +36,8 @@ fw::Board SimBoard::board(hal::ByteStream* link) {
   b.clock = &unit_.clock();
   b.data_ready = {&unit_.data_ready(0), &unit_.data_ready(1)};
   b.link = link;
+  // A fixed wall time (2026-01-01 00:00 UTC) at the unit's start keeps signed streams reproducible.
+  b.unix_usec_at_clock_zero = 1'767'225'600'000'000;
   return b;
 }
 

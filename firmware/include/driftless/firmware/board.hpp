@@ -20,6 +20,9 @@ struct Board {
   hal::ByteStream* link = nullptr;
   // Servo PWM lines (e.g. sysfs PWM); null: channels of the PCA9685 on the I2C bus.
   std::array<hal::PwmOutput*, 2> servo_pwm{};
+  // Unix time in µs when `clock` read 0: the origin of MAVLink signing timestamps. 0: the board
+  // knows no wall time (timestamps then count from the clock's zero).
+  std::uint64_t unix_usec_at_clock_zero = 0;
 };
 
 }  // namespace driftless::fw

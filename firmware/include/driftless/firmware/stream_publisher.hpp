@@ -40,6 +40,8 @@ struct UnitHealth {
   std::array<std::uint32_t, 2> servo_uncommanded_motions{};
   std::array<std::uint32_t, 2> servo_misplacements{};
   std::uint8_t servos_held_out = 0;  // bit i: the servo watch holds sensor i + 1 out
+  std::uint8_t signing = 0;           // DRIFTLESS_STATUS.signing
+  std::uint32_t rx_unauthenticated_commands = 0;
   // A sensor is not running, its data froze, or the servo watch holds it out: HEARTBEAT says
   // MAV_STATE_CRITICAL.
   bool critical = false;
@@ -55,10 +57,10 @@ StreamRates stream_rates_from(const UnitConfig& config);
 
 // The unit's five streams at these rates, as the link budget counts them.
 using UnitStreams = std::array<mav::Stream, 5>;
-UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz);
+UnitStreams unit_streams(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, bool is_signed = false);
 // Whether the streams fit the baud rate at their worst case. Heap-free: the loop asks it for every
 // rate command from the laptop.
-bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud);
+bool link_fits(double sample_rate_hz, const StreamRates& rates, double status_rate_hz, int baud, bool is_signed = false);
 
 // Sees every frame as it is encoded, whether or not the link takes it (a recorder).
 class FrameSink {
@@ -98,6 +100,11 @@ class StreamPublisher {
   const StreamRates& rates() const { return rates_; }
   std::uint64_t frames_encoded() const { return encoder_.frames_encoded(); }
   mav::Encoder& encoder() { return encoder_; }
+  void enable_signing(const mav::SigningKey& key, std::uint8_t link_id, std::uint64_t timestamp) {
+    encoder_.enable_signing(key, link_id, timestamp);
+  }
+  void set_signing_time(std::uint64_t timestamp) { encoder_.set_signing_time(timestamp); }
+  bool signing() const { return encoder_.signing(); }
 
  private:
   template <typename Message>

@@ -66,6 +66,8 @@ class Superloop final : public CommandTarget {
   void process(const drv::ImuSample* first, const drv::ImuSample* second);
   void command_servos(const std::array<double, 2>& command);
   UnitHealth health() const;
+  // The MAVLink signing timestamp now, from the board's wall clock origin and its clock.
+  std::uint64_t signing_time() const;
   // Running and its data moving: only then does its sample wait for a partner.
   bool delivering(std::size_t sensor) const;
   void track_jitter(hal::TimeNs edge);

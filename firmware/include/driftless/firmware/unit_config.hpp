@@ -6,9 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "driftless/estimator/estimator_config.hpp"
+#include "driftless/mavlink/signing.hpp"
 
 namespace driftless::fw {
 
@@ -43,6 +45,15 @@ struct LinkSettings {
   // 1 (MAV_COMP_ID_AUTOPILOT1): the unit is a vehicle of its own to a ground station; beside an
   // autopilot on the same system id, 200 (MAV_COMP_ID_IMU). See heartbeat_identity().
   std::uint8_t component_id = 1;
+  // MAVLink 2 signing (docs/mavlink/protocol.md, "Signing"): with a key the unit signs every frame
+  // it sends and obeys only commands signed with the same key. The file holds the 32-byte key as
+  // 64 hexadecimal digits; relative paths are relative to the configuration file.
+  std::string signing_key_file;
+  std::optional<mav::SigningKey> signing_key;  // read from signing_key_file (or driftless --signing-key)
+  std::uint8_t signing_link_id = 0;
+  // Whether unsigned commands are obeyed. Unset: only by a unit without a key; the driftless
+  // program refuses them on hardware unless this says true (docs/reliability.md).
+  std::optional<bool> accept_unsigned_commands;
 };
 
 // Where the chips are on a real board (ignored by the simulated unit).

@@ -1,5 +1,6 @@
 #pragma once
 // MAVLink frame layout constants and the decoded form of one received frame.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -33,6 +34,11 @@ struct Frame {
   std::uint32_t message_id = 0;
   std::uint8_t payload_length = 0;  // as received, i.e. after the sender's zero truncation
   PayloadBuffer payload{};          // zero-extended past payload_length
+  // Set by a parser that holds a signing key, for a signed frame whose signature it checked.
+  bool signature_verified = false;
+  std::uint8_t signing_link_id = 0;
+  std::uint64_t signing_timestamp = 0;
+  std::array<std::uint8_t, 6> signature{};  // the 48-bit signature as received (verified frames)
 
   [[nodiscard]] bool is_signed() const { return (incompat_flags & incompat_flag_signed) != 0; }
 };

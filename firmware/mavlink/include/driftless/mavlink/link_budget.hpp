@@ -15,6 +15,7 @@ inline constexpr double bits_per_byte_8n1 = 10.0;
 struct Stream {
   const MessageInfo* message;
   double rate_hz;
+  bool is_signed = false;  // 13 more bytes per frame
 };
 
 struct LinkBudget {
@@ -26,8 +27,8 @@ struct LinkBudget {
   double rate_scale_to_fit = 0.0;
 };
 
-// Worst-case bytes of one MAVLink 2 frame of the message (unsigned).
-[[nodiscard]] std::size_t worst_case_frame_bytes(const MessageInfo& message);
+// Worst-case bytes of one MAVLink 2 frame of the message.
+[[nodiscard]] std::size_t worst_case_frame_bytes(const MessageInfo& message, bool is_signed = false);
 
 // max_utilisation leaves headroom for the receive direction's ACKs, retries and clock mismatch;
 // 1.0 means the link may be filled completely.

@@ -3,9 +3,12 @@
 //
 // Accepts MAVLink 2 frames whose message id is in the table and whose length and CRC (seeded with
 // the message's CRC_EXTRA) check out; truncated payloads are zero-extended. A frame is delivered
-// as soon as its CRC arrives: the 13 signature bytes of a signed frame are not verified, so they
-// are searched for frames like any other bytes (and not counted as dropped). MAVLink 1 frames are
-// recognised and skipped.
+// as soon as its CRC arrives: without a signing key the 13 signature bytes of a signed frame are not
+// verified, so they are searched for frames like any other bytes (and not counted as dropped).
+// With a key (set_signing_key) a signed frame waits for its signature and is delivered only when
+// it matches; one that does not is a false candidate like a bad CRC. Whether unsigned frames are
+// welcome, and replay protection, are the receiver's to decide (signing.hpp: judge_signature).
+// MAVLink 1 frames are recognised and skipped.
 //
 // Resynchronisation: the candidate frame is buffered, and when it turns out false (bad CRC, bad
 // length, unknown flags) the search restarts at the byte after its start byte, so a clean frame
@@ -23,6 +26,7 @@
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/frame.hpp"
 #include "driftless/mavlink/message_info.hpp"
+#include "driftless/mavlink/signing.hpp"
 
 namespace driftless::mav {
 
@@ -33,7 +37,8 @@ struct ParserStats {
   std::uint64_t incompatible_frames = 0;  // incompat_flags bits we do not understand (must drop)
   std::uint64_t unknown_messages = 0;     // plausible frames whose message id is not in the table
   std::uint64_t v1_frames = 0;            // MAVLink 1 frames recognised and skipped
-  std::uint64_t signed_frames = 0;        // delivered frames that carried a (skipped) signature
+  std::uint64_t signed_frames = 0;        // delivered frames that carried a signature
+  std::uint64_t signature_errors = 0;     // signed frames, CRC good, whose signature did not match the key
   std::uint64_t bytes_dropped = 0;        // bytes outside delivered, MAVLink 1 or unknown frames
   std::uint64_t sequence_gaps = 0;        // frames missing by the per-source sequence numbers
   std::uint64_t untracked_source_frames = 0;  // frames from sources beyond the tracking table
@@ -78,6 +83,12 @@ class Parser {
     end_of_stream_ = false;
   }
 
+  // Signed frames are verified with this key from now on.
+  void set_signing_key(const SigningKey& key) {
+    key_ = key;
+    has_key_ = true;
+  }
+
   [[nodiscard]] const ParserStats& stats() const { return stats_; }
   [[nodiscard]] std::span<const SourceSequence> sources() const {
     return std::span<const SourceSequence>(sources_).first(source_count_);
@@ -99,6 +110,8 @@ class Parser {
   std::size_t size_ = 0;
   std::size_t unverified_bytes_ = 0;  // bytes of a reported unknown frame or a signature still to be rescanned
   bool end_of_stream_ = false;
+  bool has_key_ = false;
+  SigningKey key_{};
   Frame frame_{};
   ParserStats stats_{};
   std::array<SourceSequence, max_tracked_sources> sources_{};

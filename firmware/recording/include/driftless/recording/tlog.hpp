@@ -55,6 +55,9 @@ class TlogReader {
   // truncated_record or bad_record the reader stays at that status.
   Status next(TlogRecord& record);
 
+  // Signed frames are verified with this key (parser.hpp).
+  void set_signing_key(const SigningKey& key) { parser_.set_signing_key(key); }
+
   // Human-readable reason for truncated_record or bad_record, naming the byte offset.
   [[nodiscard]] const std::string& error() const { return error_; }
   // Parser counters over all frames read (CRC errors, unknown ids, sequence gaps, ...).
