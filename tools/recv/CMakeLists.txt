@@ -19,8 +19,11 @@ add_executable(driftless-recv
   src/port_receiver.cpp
   src/run_recorder.cpp
   src/receive_summary.cpp
+  src/signature_gate.cpp
+  src/command_sender.cpp
   src/stop_signal.cpp)
-target_link_libraries(driftless-recv PRIVATE driftless::recv_parts driftless::runfiles driftless::hal_posix driftless::cli)
+target_link_libraries(driftless-recv PRIVATE driftless::recv_parts driftless::runfiles driftless::hal_posix driftless::cli
+  driftless::unit_config)
 driftless_target_options(driftless-recv)
 
 if(DRIFTLESS_LIVE_VIEW)

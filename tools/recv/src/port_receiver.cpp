@@ -23,7 +23,8 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view) {
+PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view, SignatureGate& gate,
+                             CommandSender& commands) {
   PortResult result;
   std::string error;
   const auto port = hal::posix::SerialPort::open_device(options.device, options.baud, error);
@@ -37,7 +38,12 @@ PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, 
   const Clock::time_point start = Clock::now();
   Clock::time_point last_byte = start;
   mav::Parser parser;
-  const auto deliver = [&recorder](const mav::Frame& frame) { recorder.on_frame(frame, unix_time_us()); };
+  if (gate.key()) parser.set_signing_key(*gate.key());
+  const auto deliver = [&](const mav::Frame& frame) {
+    const bool admitted = gate.admit(frame);
+    commands.on_frame(frame, admitted);
+    if (admitted) recorder.on_frame(frame, unix_time_us());
+  };
   std::array<std::uint8_t, 4096> buffer{};
   bool any_byte = false;
   while (true) {
@@ -54,6 +60,16 @@ PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, 
       result.end_reason = any_byte ? "the sender went quiet for " + seconds_text(options.idle_timeout_s)
                                    : "nothing received for " + seconds_text(options.idle_timeout_s) +
                                          " (is the unit running, and is the baud rate right?)";
+      break;
+    }
+    // A write the port did not take whole is tried again by the sender after its answer wait.
+    const hal::StreamResult::Status sent = commands.poll(*port, now);
+    if (sent == hal::StreamResult::Status::closed) {
+      result.end_reason = "the port closed (the other side hung up)";
+      break;
+    }
+    if (sent == hal::StreamResult::Status::error) {
+      result.error = options.device + ": a command could not be written to the port";
       break;
     }
     const hal::StreamResult r = port->read(buffer);

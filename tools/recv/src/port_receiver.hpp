@@ -5,8 +5,10 @@
 #include <string>
 
 #include "driftless/mavlink/parser.hpp"
+#include "command_sender.hpp"
 #include "run_recorder.hpp"
 #include "reception_view.hpp"
+#include "signature_gate.hpp"
 
 namespace driftless::recv {
 
@@ -23,6 +25,8 @@ struct PortResult {
   std::optional<std::string> error;  // the port could not be opened or failed
 };
 
-PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view);
+// Frames the gate refuses are counted there and not recorded; `commands` are sent on the port.
+PortResult receive_from_port(const PortOptions& options, RunRecorder& recorder, ReceptionView& view, SignatureGate& gate,
+                             CommandSender& commands);
 
 }  // namespace driftless::recv

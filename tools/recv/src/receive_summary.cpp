@@ -6,15 +6,11 @@
 #include "driftless/mavlink/message_info.hpp"
 
 namespace driftless::recv {
-namespace {
-
-void line(std::string& text, const char* label, unsigned long long value) {
+void summary_line(std::string& text, const char* label, unsigned long long value) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "  %-34s %12llu\n", label, value);
   text += buffer;
 }
-
-}  // namespace
 
 std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowCounts& counts) {
   std::string text = "frames per message:\n";
@@ -22,32 +18,32 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
   for (const auto& [id, frames] : counts.frames_by_message) {
     const mav::MessageInfo* info = mav::find_message(mav::dialect_messages, id);
     const std::string name = info != nullptr ? std::string(info->name) : "id " + std::to_string(id);
-    line(text, name.c_str(), frames);
+    summary_line(text, name.c_str(), frames);
   }
   text += "link:\n";
-  line(text, "frames delivered", stats.frames_ok);
-  line(text, "CRC errors", stats.crc_errors);
-  line(text, "length errors", stats.length_errors);
-  line(text, "incompatible (unknown flags)", stats.incompatible_frames);
-  line(text, "unknown messages", stats.unknown_messages);
+  summary_line(text, "frames delivered", stats.frames_ok);
+  summary_line(text, "CRC errors", stats.crc_errors);
+  summary_line(text, "length errors", stats.length_errors);
+  summary_line(text, "incompatible (unknown flags)", stats.incompatible_frames);
+  summary_line(text, "unknown messages", stats.unknown_messages);
   if (stats.unknown_messages > 0) {
     text += "    last unknown: message id " + std::to_string(stats.last_unknown_message_id) + " from system " +
             std::to_string(stats.last_unknown_system_id) + ", component " + std::to_string(stats.last_unknown_component_id) +
             "\n";
   }
-  line(text, "MAVLink 1 frames skipped", stats.v1_frames);
-  line(text, "bytes dropped", stats.bytes_dropped);
-  line(text, "sequence gaps (frames lost)", stats.sequence_gaps);
-  if (counts.first_sample_seq) line(text, "raw samples before the first one", *counts.first_sample_seq);
-  line(text, "raw samples missing (sample_seq)", counts.raw_sequence_gaps);
+  summary_line(text, "MAVLink 1 frames skipped", stats.v1_frames);
+  summary_line(text, "bytes dropped", stats.bytes_dropped);
+  summary_line(text, "sequence gaps (frames lost)", stats.sequence_gaps);
+  if (counts.first_sample_seq) summary_line(text, "raw samples before the first one", *counts.first_sample_seq);
+  summary_line(text, "raw samples missing (sample_seq)", counts.raw_sequence_gaps);
   if (counts.last_sample_seq) {
     char at[64];
     std::snprintf(at, sizeof at, "last raw sample (t = %.3f s)", counts.last_sample_t_s.value_or(0.0));
-    line(text, at, *counts.last_sample_seq);
+    summary_line(text, at, *counts.last_sample_seq);
   }
-  if (counts.unit_tx_frames_dropped) line(text, "frames the unit could not send", *counts.unit_tx_frames_dropped);
-  line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
-  line(text, "corrected rows without flags", counts.corrected_without_flags);
+  if (counts.unit_tx_frames_dropped) summary_line(text, "frames the unit could not send", *counts.unit_tx_frames_dropped);
+  summary_line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
+  summary_line(text, "corrected rows without flags", counts.corrected_without_flags);
   return text;
 }
 

@@ -8,6 +8,9 @@
 
 namespace driftless::recv {
 
+// One "  label    count" line of the summary.
+void summary_line(std::string& text, const char* label, unsigned long long value);
+
 [[nodiscard]] std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowCounts& counts);
 
 }  // namespace driftless::recv

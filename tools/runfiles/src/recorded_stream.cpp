@@ -33,8 +33,10 @@ std::vector<std::uint8_t> read_head(const std::filesystem::path& path) {
   return head;
 }
 
-mav::ParserStats read_raw_bytes(std::istream& in, const FrameCallback& on_frame) {
+mav::ParserStats read_raw_bytes(std::istream& in, const FrameCallback& on_frame,
+                                const std::optional<mav::SigningKey>& signing_key) {
   mav::Parser parser;
+  if (signing_key) parser.set_signing_key(*signing_key);
   std::array<char, 8192> chunk{};
   const auto deliver = [&on_frame](const mav::Frame& f) { on_frame(f, 0); };
   while (in) {
@@ -72,6 +74,7 @@ void accumulate(mav::ParserStats& total, const mav::ParserStats& more) {
   total.unknown_messages += more.unknown_messages;
   total.v1_frames += more.v1_frames;
   total.signed_frames += more.signed_frames;
+  total.signature_errors += more.signature_errors;
   total.bytes_dropped += more.bytes_dropped;
   total.sequence_gaps += more.sequence_gaps;
   total.untracked_source_frames += more.untracked_source_frames;
@@ -82,18 +85,20 @@ void accumulate(mav::ParserStats& total, const mav::ParserStats& more) {
   }
 }
 
-RecordingRead read_recording(const std::filesystem::path& path, const FrameCallback& on_frame) {
+RecordingRead read_recording(const std::filesystem::path& path, const FrameCallback& on_frame,
+                             const std::optional<mav::SigningKey>& signing_key) {
   RecordingRead result;
   result.format = detect_recording_format(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
   if (result.format == RecordingFormat::raw_bytes) {
-    result.stats = read_raw_bytes(in, on_frame);
+    result.stats = read_raw_bytes(in, on_frame, signing_key);
     if (in.bad()) throw std::runtime_error(path.string() + ": read error");
     return result;
   }
 
   mav::TlogReader reader(in);
+  if (signing_key) reader.set_signing_key(*signing_key);
   mav::TlogRecord record;
   std::uint64_t resume_offset = 0;  // just after the last record whose frame was intact
   mav::TlogReader::Status status{};
@@ -117,17 +122,19 @@ RecordingRead read_recording(const std::filesystem::path& path, const FrameCallb
                               " on the file was searched as a raw byte stream (timestamps lost)");
     std::ifstream rest(path, std::ios::binary);
     rest.seekg(static_cast<std::streamoff>(resume_offset));
-    accumulate(result.stats, read_raw_bytes(rest, on_frame));
+    accumulate(result.stats, read_raw_bytes(rest, on_frame, signing_key));
   }
   if (in.bad()) throw std::runtime_error(path.string() + ": read error");
   return result;
 }
 
 std::vector<std::uint8_t> frame_bytes(const mav::Frame& frame) {
-  std::vector<std::uint8_t> out(mav::frame_length_v2(frame.payload_length));
+  const bool keep_signature = frame.signature_verified;
+  std::vector<std::uint8_t> out(mav::frame_length_v2(frame.payload_length, keep_signature));
   out[0] = mav::magic_v2;
   out[1] = frame.payload_length;
-  out[2] = static_cast<std::uint8_t>(frame.incompat_flags & ~mav::incompat_flag_signed);
+  out[2] = keep_signature ? frame.incompat_flags
+                          : static_cast<std::uint8_t>(frame.incompat_flags & ~mav::incompat_flag_signed);
   out[3] = frame.compat_flags;
   out[4] = frame.sequence;
   out[5] = frame.system_id;
@@ -142,6 +149,11 @@ std::vector<std::uint8_t> frame_bytes(const mav::Frame& frame) {
   crc.add(info != nullptr ? info->crc_extra : std::uint8_t{0});
   out[mav::header_length_v2 + frame.payload_length] = static_cast<std::uint8_t>(crc.value() & 0xFF);
   out[mav::header_length_v2 + frame.payload_length + 1] = static_cast<std::uint8_t>(crc.value() >> 8);
+  if (keep_signature) {
+    const std::size_t checked = mav::header_length_v2 + frame.payload_length + mav::checksum_length;
+    mav::write_trailer({frame.signing_link_id, frame.signing_timestamp, frame.signature},
+                       std::span<std::uint8_t>(out).subspan(checked).first<mav::signature_length>());
+  }
   return out;
 }
 

@@ -14,6 +14,7 @@
 
 #include "driftless/mavlink/frame.hpp"
 #include "driftless/mavlink/parser.hpp"
+#include "driftless/mavlink/signing.hpp"
 
 namespace driftless::run {
 
@@ -35,10 +36,14 @@ struct RecordingRead {
 // timestamp_us: the tlog record's stamp; 0 for raw byte captures.
 using FrameCallback = std::function<void(const mav::Frame& frame, std::uint64_t timestamp_us)>;
 
-// Throws std::runtime_error naming the file when it cannot be opened or read.
-RecordingRead read_recording(const std::filesystem::path& path, const FrameCallback& on_frame);
+// Throws std::runtime_error naming the file when it cannot be opened or read. With a signing key,
+// signed frames are delivered only when their signature matches (the rest count as
+// signature_errors); judging unsigned ones and replays is the caller's (mav::judge_signature).
+RecordingRead read_recording(const std::filesystem::path& path, const FrameCallback& on_frame,
+                             const std::optional<mav::SigningKey>& signing_key = std::nullopt);
 
-// The wire bytes of a delivered frame (unsigned MAVLink 2, payload as received), for a tlog.
+// The wire bytes of a delivered frame (MAVLink 2, payload as received), for a tlog: signed as
+// received when its signature was verified, otherwise unsigned.
 [[nodiscard]] std::vector<std::uint8_t> frame_bytes(const mav::Frame& frame);
 
 // Adds the counters of `more` to `total` (the last-unknown fields take `more`'s when it has any).
