@@ -19,6 +19,7 @@
 #include "bench_run.hpp"
 #include "bench_summary.hpp"
 #include "calibration_runs.hpp"
+#include "link_errors.hpp"
 #include "driftless/cli/cli.hpp"
 #include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
@@ -74,6 +75,7 @@ struct Settings {
   fw::UnitConfig firmware;
   std::string command;  // as typed, for the report
   std::vector<std::string> modes;
+  std::string link_errors;  // comma-separated bit-error rates: the link-error measurement instead
 
   bool want_fit() const { return std::find(modes.begin(), modes.end(), "fit") != modes.end(); }
 };
@@ -98,6 +100,11 @@ void describe_command_line(CLI::App& app, Settings& s) {
                  "runs always use the defaults)");
   std::string terms;
   for (const auto& t : bench::oracle_fitted_terms()) terms += fmt::format("{}{} ({})", terms.empty() ? "" : ", ", t.key, t.description);
+  app.add_option("--link-errors", s.link_errors,
+                 "instead of the accuracy runs: the laptop link at these comma-separated bit-error rates (e.g. "
+                 "1e-5,1e-4,1e-3), unsigned and signed, over --seeds streams of 300 s x --duration-scale; writes "
+                 "link_errors.md")
+      ->type_name("RATES");
   app.add_option("--oracle-fitted", s.oracle_fitted,
                  "experiment: comma-separated calibration terms the oracle of calibrated runs takes from the fitted calibration "
                  "instead of the truth: " + terms);
@@ -295,7 +302,36 @@ int write_report(const Settings& s, const UnitCalibrations& units, const Plan& p
   return cli::kSuccess;
 }
 
+int link_error_benchmark(const Settings& s) {
+  bench::LinkErrorSettings settings;
+  for (const std::string& text : split(s.link_errors)) {
+    double rate = 0.0;
+    try {
+      std::size_t used = 0;
+      rate = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      throw bad_request("--link-errors: '" + text + "' is not a number");
+    }
+    if (!(rate > 0.0 && rate < 0.1)) throw bad_request("--link-errors: " + text + " is not a bit-error rate above 0 and below 0.1");
+    settings.bit_error_rates.push_back(rate);
+  }
+  if (settings.bit_error_rates.empty()) throw bad_request("--link-errors: give at least one bit-error rate");
+  settings.seeds = s.seeds;
+  settings.first_seed = s.first_seed;
+  settings.duration_s = 300.0 * s.scale;
+  settings.jobs = s.jobs;
+  std::error_code ec;
+  std::filesystem::create_directories(s.out_dir, ec);
+  if (ec) throw cli::Stop{cli::kBadOutput, "error: " + s.out_dir + ": cannot create the output folder: " + ec.message()};
+  const std::string markdown = bench::link_errors_markdown(settings, bench::measure_link_errors(settings), s.command);
+  write_file(std::filesystem::path(s.out_dir) / "link_errors.md", markdown);
+  std::fputs(markdown.c_str(), stdout);
+  return cli::kSuccess;
+}
+
 int benchmark(Settings& s) {
+  if (!s.link_errors.empty()) return link_error_benchmark(s);
   check_modes(s);
   s.firmware = cli::unit_config_or_stop(kProgram, s.config_path);
   const UnitCalibrations units = calibrate_units(s);
