@@ -3,14 +3,15 @@
 namespace driftless::app {
 
 TlogRecorder::TlogRecorder(const std::string& path, std::function<std::uint64_t()> timestamp_us)
-    : out_(path, std::ios::binary | std::ios::trunc), writer_(out_), timestamp_us_(std::move(timestamp_us)), ok_(out_.good()) {}
+    : out_(path, std::ios::binary | std::ios::trunc), sync_(path), writer_(out_), timestamp_us_(std::move(timestamp_us)), ok_(out_.good()) {}
 
 void TlogRecorder::on_frame(std::span<const std::uint8_t> frame) {
   if (ok_ && !writer_.write(timestamp_us_(), frame)) ok_ = false;
+  sync_.after_write(out_);
 }
 
 bool TlogRecorder::close() {
-  out_.flush();
+  sync_.sync_now(out_);
   ok_ = ok_ && out_.good();
   out_.close();
   return ok_;

@@ -13,6 +13,7 @@ driftless_add_gtest(tools_tests
     recv_live_feed_test.cpp
     help_examples_test.cpp
     signing_test.cpp
+    power_cut_test.cpp
   # recv's status line, live feed and --serve address are parts of the program, tested as such.
   LIBS driftless::runfiles driftless::hal_posix driftless::unit_config driftless::recv_parts
   LABELS tools)

@@ -59,6 +59,11 @@ void CsvReader::read_header() {
   rows_read_ = 0;
 }
 
+std::string describe_torn_tail(const std::string& file_name, const TornTail& tail) {
+  return file_name + ": ends inside line " + std::to_string(tail.line) + " (" + std::to_string(tail.bytes) +
+         " bytes without a line end: its writer was cut off); that row is left out";
+}
+
 std::optional<std::size_t> CsvReader::find_column(std::string_view name) const {
   for (std::size_t i = 0; i < header_.size(); ++i) {
     if (header_[i] == name) return i;
@@ -78,6 +83,7 @@ bool CsvReader::read_line() {
     return false;
   }
   ++line_number_;
+  line_terminated_ = !stream_->eof();  // getline stopped at a line break, not at the end
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   return true;
 }
@@ -85,6 +91,21 @@ bool CsvReader::read_line() {
 bool CsvReader::next_row() {
   while (read_line()) {
     if (trim(line_).empty()) continue;
+    if (!line_terminated_) {
+      bool cut_off = options_.rows_end_with_newline;
+      try {
+        split_current_line();
+        cut_off = cut_off || fields_.size() != header_.size();
+      } catch (const CsvError&) {
+        cut_off = true;  // an open quote
+      }
+      if (cut_off) {
+        torn_tail_ = TornTail{line_number_, line_.size()};
+        return false;
+      }
+      ++rows_read_;
+      return true;
+    }
     split_current_line();
     if (fields_.size() != header_.size()) {
       fail(0, "ragged row: " + std::to_string(fields_.size()) + " fields, but the header has " +
@@ -200,6 +221,7 @@ NumericColumns read_all_rows(CsvReader& reader, const std::vector<std::string>& 
   while (reader.next_row()) {
     for (std::size_t c = 0; c < indices.size(); ++c) table.values[c].push_back(reader.number(indices[c]));
   }
+  if (reader.torn_tail()) table.torn_tail = describe_torn_tail(reader.file_name(), *reader.torn_tail());
   if (reader.rows_read() == 0) {
     throw CsvError(reader.file_name(), reader.line_number(), 0, "", "header but no data rows");
   }

@@ -32,10 +32,12 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::s
     : file_name_(path.string()), columns_(header.size()), delimiter_(delimiter) {
   stream_.open(path, std::ios::binary | std::ios::trunc);
   if (!stream_) throw CsvError(file_name_, 0, 0, "", "cannot open file for writing");
+  sync_ = std::make_unique<PeriodicSync>(path);
   std::vector<Cell> cells;
   cells.reserve(header.size());
   for (const auto& name : header) cells.emplace_back(std::string_view{name});
   write_cells(cells);
+  stream_.flush();  // a writer killed in its first second still leaves a file with its header
 }
 
 void CsvWriter::write_row(std::initializer_list<Cell> cells) { write_cells(cells); }
@@ -63,11 +65,12 @@ void CsvWriter::write_cells(const Range& cells) {
   buffer_ += '\n';
   stream_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   ++line_number_;
+  if (sync_) sync_->after_write(stream_);
 }
 
 void CsvWriter::close() {
   if (!stream_.is_open()) return;
-  stream_.flush();
+  sync_->sync_now(stream_);
   const bool ok = static_cast<bool>(stream_);
   stream_.close();
   if (!ok) throw CsvError(file_name_, 0, 0, "", "write failed (disk full or I/O error)");

@@ -24,12 +24,14 @@ RunRecorder::RunRecorder(const std::optional<std::filesystem::path>& out_dir,
     tlog_stream_.open(*tlog_path_, std::ios::binary | std::ios::trunc);
     if (!tlog_stream_) throw std::runtime_error(tlog_path_->string() + ": cannot open for writing");
     tlog_ = std::make_unique<mav::TlogWriter>(tlog_stream_);
+    tlog_sync_ = std::make_unique<csv::PeriodicSync>(*tlog_path_);
   }
 }
 
 void RunRecorder::on_frame(const mav::Frame& frame, std::uint64_t timestamp_us) {
   rows_.on_frame(frame);
   if (tlog_ && !tlog_failed_ && !tlog_->write(timestamp_us, run::frame_bytes(frame))) tlog_failed_ = true;
+  if (tlog_) tlog_sync_->after_write(tlog_stream_);
 }
 
 void RunRecorder::corrected(const run::CorrectedRow& row) {
@@ -56,6 +58,7 @@ void RunRecorder::finish() {
   if (raw_) raw_->close();
   if (status_) status_->close();
   if (tlog_) {
+    tlog_sync_->sync_now(tlog_stream_);
     tlog_stream_.close();
     if (tlog_failed_ || tlog_stream_.fail()) {
       throw std::runtime_error(tlog_path_->string() + ": write failed (disk full or I/O error)");

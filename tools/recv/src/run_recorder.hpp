@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "driftless/csv/periodic_sync.hpp"
 #include "driftless/mavlink/frame.hpp"
 #include "driftless/recording/tlog.hpp"
 #include "driftless/recording/run_writers.hpp"
@@ -49,6 +50,7 @@ class RunRecorder final : public run::RowSink {
   std::unique_ptr<run::StatusWriter> status_;
   std::ofstream tlog_stream_;
   std::unique_ptr<mav::TlogWriter> tlog_;
+  std::unique_ptr<csv::PeriodicSync> tlog_sync_;
   bool tlog_failed_ = false;
   run::RowSink* also_ = nullptr;
   run::StreamRows rows_{*this};

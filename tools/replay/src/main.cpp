@@ -142,6 +142,7 @@ void report_input(const Settings& s, replay::InputKind kind, const replay::Input
                  *report.unit_calibration_id == 0 ? "none" : fw::format_calibration_id(*report.unit_calibration_id).c_str(),
                  config.estimator.calibration_id == 0 ? "none" : fw::format_calibration_id(config.estimator.calibration_id).c_str());
   }
+  if (report.skipped.torn_tail) std::fprintf(stderr, "driftless-replay: warning: %s\n", report.skipped.torn_tail->c_str());
   if (report.skipped.count > 0) {
     // A CSV row is skipped only on request; a recorded sample that fails its check always is.
     if (kind == replay::InputKind::csv) {

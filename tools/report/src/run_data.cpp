@@ -94,14 +94,14 @@ RunData load_run(const std::filesystem::path& dir, const std::optional<std::file
       throw std::runtime_error(required.string() + ": missing (a run folder from driftless-recv or driftless-replay has it)");
     }
   }
-  data.corrected = run::read_corrected_file(corrected_path);
+  data.corrected = run::read_corrected_file(corrected_path, &data.notes);
   if (data.corrected.size() < 2) throw std::runtime_error(corrected_path.string() + ": fewer than 2 data rows");
   require_increasing_time(data.corrected, corrected_path);
-  data.bias = run::read_bias_file(bias_path);
+  data.bias = run::read_bias_file(bias_path, &data.notes);
   require_increasing_time(data.bias, bias_path);
 
   if (std::filesystem::exists(raw_path)) {
-    data.raw = run::read_raw_file(raw_path);
+    data.raw = run::read_raw_file(raw_path, &data.notes);
     require_increasing_time(data.raw, raw_path);
     data.raw_flags.assign(data.raw.size(), 0);
     std::size_t c = 0;
@@ -121,12 +121,12 @@ RunData load_run(const std::filesystem::path& dir, const std::optional<std::file
     data.notes.push_back(raw_path.string() + " is missing: the raw-gyro curves are left out");
   }
 
-  if (std::filesystem::exists(dir / run::kStatusFile)) data.status = run::read_status_file(dir / run::kStatusFile);
+  if (std::filesystem::exists(dir / run::kStatusFile)) data.status = run::read_status_file(dir / run::kStatusFile, &data.notes);
 
   std::optional<std::filesystem::path> truth_path = truth_file;
   if (!truth_path && std::filesystem::exists(dir / run::kTruthFile)) truth_path = dir / run::kTruthFile;
   if (truth_path) {
-    data.truth = run::read_truth_file(*truth_path);
+    data.truth = run::read_truth_file(*truth_path, &data.notes);
     require_increasing_time(data.truth, *truth_path);
     if (data.truth.empty()) throw std::runtime_error(truth_path->string() + ": no data rows");
     data.truth_path = truth_path;

@@ -17,7 +17,14 @@ std::string describe(const csv::CsvError& e) { return e.what(); }
 
 
 csv::ReaderOptions csv_options(const ReadOptions& options) {
-  return csv::ReaderOptions{',', options.allow_nan ? csv::NonFinitePolicy::keep_as_nan : csv::NonFinitePolicy::reject};
+  // Run files are ours: every row ends with a line break, so one without it was cut off.
+  return csv::ReaderOptions{',', options.allow_nan ? csv::NonFinitePolicy::keep_as_nan : csv::NonFinitePolicy::reject, true};
+}
+
+// A torn last row, said where a caller collects notes.
+template <typename Reader>
+void note_torn_tail(const Reader& reader, std::vector<std::string>* notes) {
+  if (notes != nullptr && reader.skipped().torn_tail) notes->push_back(*reader.skipped().torn_tail);
 }
 
 }  // namespace
@@ -42,7 +49,10 @@ bool NumericRowReader::next(std::vector<double>& values) {
   values.resize(index_.size());
   while (true) {
     try {
-      if (!csv_.next_row()) return false;
+      if (!csv_.next_row()) {
+        if (const auto& torn = csv_.torn_tail()) skipped_.torn_tail = csv::describe_torn_tail(csv_.file_name(), *torn);
+        return false;
+      }
       for (std::size_t k = 0; k < index_.size(); ++k) values[k] = csv_.number(index_[k]);
       return true;
     } catch (const csv::CsvError& e) {
@@ -100,7 +110,7 @@ bool RawReader::next(RawRow& row) {
   return false;
 }
 
-std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path) {
+std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
   NumericRowReader reader(path, corrected_columns());
   std::vector<double> v;
   std::vector<CorrectedRow> rows;
@@ -113,10 +123,11 @@ std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path)
     row.flags = static_cast<std::uint16_t>(reader.whole_number(k, 0xFFFF));
     rows.push_back(row);
   }
+  note_torn_tail(reader, notes);
   return rows;
 }
 
-std::vector<BiasRow> read_bias_file(const std::filesystem::path& path) {
+std::vector<BiasRow> read_bias_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
   NumericRowReader reader(path, bias_columns());
   std::vector<double> v;
   std::vector<BiasRow> rows;
@@ -130,10 +141,11 @@ std::vector<BiasRow> read_bias_file(const std::filesystem::path& path) {
     }
     rows.push_back(row);
   }
+  note_torn_tail(reader, notes);
   return rows;
 }
 
-std::vector<StatusRow> read_status_file(const std::filesystem::path& path) {
+std::vector<StatusRow> read_status_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
   NumericRowReader reader(path, status_columns());
   std::vector<double> v;
   std::vector<StatusRow> rows;
@@ -154,18 +166,20 @@ std::vector<StatusRow> read_status_file(const std::filesystem::path& path) {
     }
     rows.push_back(row);
   }
+  note_torn_tail(reader, notes);
   return rows;
 }
 
-std::vector<RawRow> read_raw_file(const std::filesystem::path& path) {
+std::vector<RawRow> read_raw_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
   RawReader reader(path);
   std::vector<RawRow> rows;
   RawRow row;
   while (reader.next(row)) rows.push_back(row);
+  note_torn_tail(reader, notes);
   return rows;
 }
 
-std::vector<TruthRow> read_truth_file(const std::filesystem::path& path) {
+std::vector<TruthRow> read_truth_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
   // Files from before the filter columns have the others only; those columns alone may be NaN.
   const std::vector<std::string>& filter = truth_filter_bias_columns();
   const bool has_filter = csv::CsvReader(path).find_column(filter.front()).has_value();
@@ -207,6 +221,7 @@ std::vector<TruthRow> read_truth_file(const std::filesystem::path& path) {
     }
     rows.push_back(row);
   }
+  note_torn_tail(reader, notes);
   return rows;
 }
 

@@ -26,6 +26,17 @@ enum class NonFinitePolicy {
 struct ReaderOptions {
   char delimiter = ',';
   NonFinitePolicy non_finite = NonFinitePolicy::reject;
+  // Files whose writer ends every row with a line break (ours: csv_writer.hpp): a last line
+  // without one is the writer cut off (killed, power lost) even when its field count is right,
+  // since its last number may be cut short. Otherwise only a last line that is ragged or has an
+  // open quote counts as cut off (a hand-made file may lack its final line break).
+  bool rows_end_with_newline = false;
+};
+
+// The end of a file whose writer was cut off inside a row: left out, and said so.
+struct TornTail {
+  std::size_t line = 0;   // 1-based line number of the cut-off row
+  std::size_t bytes = 0;  // its length
 };
 
 // A table held in memory (a test, a fuzzer): read exactly as a file with the same bytes.
@@ -33,6 +44,9 @@ struct CsvText {
   std::string text;
   std::string name;  // what errors call it, in place of a file name
 };
+
+// "FILE: ends inside line L (N bytes without a line end: its writer was cut off); that row is left out"
+[[nodiscard]] std::string describe_torn_tail(const std::string& file_name, const TornTail& tail);
 
 class CsvReader {
  public:
@@ -50,8 +64,10 @@ class CsvReader {
   std::size_t require_column(std::string_view name) const;
 
   // Advances to the next data row; false at end of file. Blank lines are skipped. Throws on a
-  // row whose field count differs from the header's (a ragged row) or an unterminated quote.
+  // row whose field count differs from the header's (a ragged row) or an unterminated quote,
+  // except for a last row cut off by its writer (see ReaderOptions), which ends the file: torn_tail().
   bool next_row();
+  [[nodiscard]] const std::optional<TornTail>& torn_tail() const { return torn_tail_; }
 
   // 1-based line number of the current row in the file.
   std::size_t line_number() const { return line_number_; }
@@ -76,12 +92,15 @@ class CsvReader {
   std::vector<std::string_view> fields_;
   std::size_t line_number_ = 0;
   std::size_t rows_read_ = 0;
+  bool line_terminated_ = true;
+  std::optional<TornTail> torn_tail_;
 };
 
 // Named numeric columns of a whole table, column-major. Convenience on top of CsvReader.
 struct NumericColumns {
   std::vector<std::string> names;
   std::vector<std::vector<double>> values;  // values[c][row]
+  std::optional<std::string> torn_tail;     // describe_torn_tail() of a last row cut off
   std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
   const std::vector<double>& column(std::string_view name) const;
 };

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
 #include "driftless/csv/csv_error.hpp"
+#include "driftless/csv/periodic_sync.hpp"
 
 namespace driftless::csv {
 
@@ -22,7 +24,8 @@ using Cell = std::variant<std::string_view, double, long long>;
 
 class CsvWriter {
  public:
-  // Creates (truncates) `path` and writes the header row. Throws CsvError when it cannot.
+  // Creates (truncates) `path` and writes the header row. Throws CsvError when it cannot. Rows
+  // reach the OS within a second and the disk within ten (periodic_sync.hpp).
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header, char delimiter = ',');
 
   // Writes one row; throws CsvError when the cell count differs from the header's.
@@ -47,6 +50,7 @@ class CsvWriter {
   std::size_t line_number_ = 1;
   char delimiter_;
   std::string buffer_;
+  std::unique_ptr<PeriodicSync> sync_;
 };
 
 }  // namespace driftless::csv

@@ -25,6 +25,8 @@ struct SkippedRows {
   static constexpr std::size_t kKeep = 10;
   std::size_t count = 0;
   std::vector<std::string> first_messages;  // "file:line: column 'x' (field n): reason", up to kKeep
+  // The file ended inside a row (its writer was cut off): that row is left out, and this says so.
+  std::optional<std::string> torn_tail;
 };
 
 // Streams the named numeric columns of a table.
@@ -73,11 +75,12 @@ class RawReader {
   std::optional<double> last_t_s_;
 };
 
-// Whole files, for the report. Throw csv::CsvError.
-std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path);
-std::vector<BiasRow> read_bias_file(const std::filesystem::path& path);
-std::vector<RawRow> read_raw_file(const std::filesystem::path& path);
-std::vector<TruthRow> read_truth_file(const std::filesystem::path& path);
-std::vector<StatusRow> read_status_file(const std::filesystem::path& path);
+// Whole files, for the report. Throw csv::CsvError. A last row cut off by its writer is left
+// out and, with `notes`, said there.
+std::vector<CorrectedRow> read_corrected_file(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
+std::vector<BiasRow> read_bias_file(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
+std::vector<RawRow> read_raw_file(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
+std::vector<TruthRow> read_truth_file(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
+std::vector<StatusRow> read_status_file(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
 
 }  // namespace driftless::run
