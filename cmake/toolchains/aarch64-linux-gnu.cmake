@@ -1,7 +1,7 @@
 # Cross build for Debian arm64 with Debian's cross compiler (aarch64-linux-gnu-g++) and multiarch -dev packages:
 #   dpkg --add-architecture arm64 && apt-get update
 #   apt-get install g++-aarch64-linux-gnu libgpiod-dev:arm64 libhidapi-dev:arm64 libfmt-dev:arm64 libtomlplusplus-dev:arm64 \
-#     libexpat1-dev:arm64 nettle-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64 qemu-user
+#     libexpat1-dev:arm64 nettle-dev:arm64 libsystemd-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64 qemu-user
 # Target programs that the build runs (the MAVLink generator, test discovery) and ctest run
 # under qemu-aarch64. Its -L prefix is / so that the loader is the multiarch one (/lib/ld-linux-aarch64.so.1,
 # from libc6:arm64) that matches the multiarch libc.so.6 the programs load: with

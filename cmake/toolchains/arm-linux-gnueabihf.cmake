@@ -1,7 +1,7 @@
 # Cross build for Debian armhf with Debian's cross compiler (arm-linux-gnueabihf-g++) and multiarch -dev packages:
 #   dpkg --add-architecture armhf && apt-get update
 #   apt-get install g++-arm-linux-gnueabihf libgpiod-dev:armhf libhidapi-dev:armhf libfmt-dev:armhf libtomlplusplus-dev:armhf \
-#     libexpat1-dev:armhf nettle-dev:armhf libgtest-dev:armhf libgmock-dev:armhf qemu-user
+#     libexpat1-dev:armhf nettle-dev:armhf libsystemd-dev:armhf libgtest-dev:armhf libgmock-dev:armhf qemu-user
 # Target programs that the build runs (the MAVLink generator, test discovery) and ctest run
 # under qemu-arm. Its -L prefix is / so that the loader is the multiarch one (/lib/ld-linux-armhf.so.3,
 # from libc6:armhf) that matches the multiarch libc.so.6 the programs load: with

@@ -37,6 +37,16 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_option("--signing-key", o.signing_key_path,
                  "MAVLink signing key file (64 hex digits; overrides link.signing_key_file): the unit signs its "
                  "stream and obeys only commands signed with it");
+  cli.add_option("--loop-deadline", o.loop_deadline_s,
+                 "seconds without a completed loop iteration after which the program ends with status 70 so that "
+                 "its service restarts it (default 2 on hardware, 10 on the simulated unit, whose pty link may wait "
+                 "5 s for a slow reader)")
+      ->default_str("")
+      ->check(cli::positive_number());
+  cli.add_option("--state-dir", o.state_dir,
+                 "folder where the unit counts its starts and unclean ends, reported in DRIFTLESS_STATUS (default: "
+                 "$STATE_DIRECTORY, which the board's service sets; none otherwise)")
+      ->default_str("");
   cli.add_flag("--uncalibrated", o.uncalibrated, "run without a calibration on purpose (nominal scale, g-sensitivity, end points)");
   cli.add_flag("--quiet", o.quiet, "no progress line");
   cli.add_option("--fault", o.faults,

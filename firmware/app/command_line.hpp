@@ -26,6 +26,8 @@ struct Options {
   bool uncalibrated = false;
   bool quiet = false;
   std::vector<std::string> faults;  // --fault KIND@T[:D[:TARGET]], simulated unit only
+  double loop_deadline_s = 0.0;      // 0: the default for the HAL (loop_deadline())
+  std::string state_dir;             // empty: $STATE_DIRECTORY, else none
 
   bool simulated() const { return hal == "sim"; }
 };

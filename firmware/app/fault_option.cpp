@@ -13,9 +13,11 @@ namespace {
 
 constexpr std::array kKinds{sim::FaultKind::i2c_nack,      sim::FaultKind::sensor_reset,     sim::FaultKind::stuck_data,
                             sim::FaultKind::fifo_overflow, sim::FaultKind::servo_stall,      sim::FaultKind::servo_stop_short,
-                            sim::FaultKind::bias_step};
+                            sim::FaultKind::bias_step,     sim::FaultKind::bus_hang};
 
-bool lasts(sim::FaultKind kind) { return kind == sim::FaultKind::stuck_data || kind == sim::FaultKind::servo_stall; }
+bool lasts(sim::FaultKind kind) {
+  return kind == sim::FaultKind::stuck_data || kind == sim::FaultKind::servo_stall || kind == sim::FaultKind::bus_hang;
+}
 
 std::optional<double> seconds_of(std::string_view text) {
   double value = 0.0;

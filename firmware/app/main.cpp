@@ -9,6 +9,7 @@
 #include "run_summary.hpp"
 #include "setup_steps.hpp"
 #include "unit.hpp"
+#include "unit_state.hpp"
 
 namespace {
 
@@ -28,12 +29,15 @@ int run_firmware(app::Options& options) {
   app::Unit unit = app::open_unit(options, scenario, config);
 
   fw::Superloop loop(unit.board(link.stream()), config);
+  std::optional<app::UnitStateFile> state = app::open_unit_state(options);
+  if (state) loop.set_start_record(state->record().starts, state->record().unclean_starts);
   app::OutputAverager averager(options.duration_s > 0 ? options.duration_s / 2.0 : 1e300);
   loop.set_observer(&averager);
   const std::unique_ptr<app::TlogRecorder> recorder = app::attach_recorder(options, loop, unit);
   app::start_unit(options, loop, unit);
   const double wall_s = app::run_until_done(options, loop, unit);
   const int status = app::close_outputs(options, loop, unit, recorder.get());
+  if (state) state->mark_clean_end();
 
   app::RunFacts facts;
   facts.title = run_title(options);

@@ -2,12 +2,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
 #include "driftless/cli/cli.hpp"
 #include "driftless/csv/csv_error.hpp"
+#include "loop_deadline.hpp"
+#include "service_notify.hpp"
 
 namespace driftless::app {
 namespace {
@@ -51,6 +55,11 @@ void start_unit(const Options& o, fw::Superloop& loop, Unit& unit) {
   unit.loop_started(loop, o.duration_s / 2.0);
 }
 
+std::chrono::milliseconds loop_deadline(const Options& o) {
+  const double s = o.loop_deadline_s > 0.0 ? o.loop_deadline_s : (o.simulated() ? 10.0 : 2.0);
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(std::min(s, 1e6) * 1000.0)));
+}
+
 double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
@@ -60,13 +69,19 @@ double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit) {
   double next_progress_s = 0.5;
   hal::MonotonicClock& clock = unit.clock();
   const hal::TimeNs end = o.duration_s > 0.0 ? hal::deadline_after(loop.boot_time(), o.duration_s) : INT64_MAX;
+  ServiceNotifier service;
+  LoopDeadlineMonitor monitor(loop_deadline(o), end_stalled_process);
+  service.ready();
   while (g_stop == 0 && clock.now() < end) {
     loop.iterate();
+    monitor.progress();
+    service.loop_alive();
     if (show_progress && wall_seconds() >= next_progress_s) {
       next_progress_s += 0.5;
       print_progress(hal::to_seconds(clock.now() - loop.boot_time()), o.duration_s, loop, wall_seconds());
     }
   }
+  service.stopping();
   if (show_progress) std::fprintf(stderr, "\n");
   return wall_seconds();
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The program's run, step by step, once the unit and the link are open: the recording, the start,
 // the loop until the time is up or a signal says stop, and closing every output.
+#include <chrono>
 #include <memory>
 
 #include "command_line.hpp"
@@ -19,6 +20,8 @@ void start_unit(const Options& options, fw::Superloop& loop, Unit& unit);
 
 // Iterates the loop until --duration of unit time has passed or SIGINT/SIGTERM arrived, with a
 // progress line on a terminal. Returns the wall-clock seconds it took.
+// How long the loop may go without completing an iteration (--loop-deadline, or the HAL's default).
+std::chrono::milliseconds loop_deadline(const Options& options);
 double run_until_done(const Options& options, fw::Superloop& loop, Unit& unit);
 
 // Hands the link what is still queued and closes the recording and the truth file. Returns the

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "driftless/cli/cli.hpp"
 #include "fault_option.hpp"
@@ -70,6 +71,25 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
     scenario->unit.faults.push_back(*fault);
   }
   return scenario;
+}
+
+std::optional<UnitStateFile> open_unit_state(const Options& o) {
+  std::string dir = o.state_dir;
+  if (dir.empty()) {
+    const char* from_systemd = std::getenv("STATE_DIRECTORY");  // ':'-separated when several
+    if (from_systemd != nullptr) dir = std::string(from_systemd).substr(0, std::string(from_systemd).find(':'));
+  }
+  if (dir.empty()) return std::nullopt;
+  std::string warning;
+  std::string error;
+  std::optional<UnitStateFile> state = UnitStateFile::start(dir, warning, error);
+  if (!state) throw cli::Stop{cli::kBadInput, "--state-dir: " + error};
+  if (!warning.empty()) cli::report(kProgram, "warning: " + warning);
+  if (state->record().previous_run_unclean) {
+    std::fprintf(stderr, "driftless: the previous run did not end cleanly (start %u, %u of them after an unclean end)\n",
+                 state->record().starts, state->record().unclean_starts);
+  }
+  return state;
 }
 
 Link open_link(const Options& o, const fw::UnitConfig& config) {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "command_line.hpp"
+#include "unit_state.hpp"
 #include "driftless/firmware/calibration_file.hpp"
 #include "driftless/firmware/unit_config.hpp"
 #include "driftless/hal/posix/serial_port.hpp"
@@ -40,5 +41,8 @@ class Link {
 
 // Refuses a configuration the link cannot carry before anything starts; prints a pty's path.
 Link open_link(const Options& options, const fw::UnitConfig& config);
+
+// The unit's start record (unit_state.hpp) from --state-dir or $STATE_DIRECTORY; none without either.
+std::optional<UnitStateFile> open_unit_state(const Options& options);
 
 }  // namespace driftless::app

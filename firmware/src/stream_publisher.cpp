@@ -180,6 +180,8 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.servos_held_out = health.servos_held_out;
     m.signing = health.signing;
     m.rx_unauthenticated_commands = health.rx_unauthenticated_commands;
+    m.starts = health.starts;
+    m.unclean_starts = health.unclean_starts;
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

@@ -301,6 +301,8 @@ UnitHealth Superloop::health() const {
   h.rx_bad_frames = static_cast<std::uint32_t>(rx.crc_errors + rx.length_errors + rx.incompatible_frames);
   h.rx_unknown_messages = static_cast<std::uint32_t>(rx.unknown_messages);
   h.rx_unauthenticated_commands = commands_.unauthenticated_total();
+  h.starts = starts_;
+  h.unclean_starts = unclean_starts_;
   h.signing = static_cast<std::uint8_t>((publisher_.signing() ? 1u : 0u) | (commands_.accepts_unsigned() ? 0u : 2u));
   h.calibration_id = estimator_.config().calibration_id;
   const auto& watch = estimator_.servo_watch();

@@ -15,6 +15,7 @@ std::string_view to_string(FaultKind kind) {
     case FaultKind::servo_stall: return "servo_stall";
     case FaultKind::servo_stop_short: return "servo_stop_short";
     case FaultKind::bias_step: return "bias_step";
+    case FaultKind::bus_hang: return "bus_hang";
   }
   return "unknown";
 }

@@ -1,7 +1,10 @@
 #include "driftless/sim_hal/sim_i2c_bus.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 
 namespace driftless::sim {
 
@@ -27,6 +30,10 @@ void SimI2cBus::attach(std::uint8_t address, SimI2cDevice& device, std::string_v
 
 void SimI2cBus::inject_nack(std::uint8_t address, int count) {
   if (count > 0) entries_[address & 0x7F].nacks_pending += count;
+}
+
+void SimI2cBus::inject_hang(std::uint8_t address, hal::TimeNs wall_time) {
+  if (wall_time > 0) entries_[address & 0x7F].hang_pending = wall_time;
 }
 
 I2cDeviceStats SimI2cBus::totals() const {
@@ -96,6 +103,9 @@ hal::I2cStatus SimI2cBus::transfer(std::uint8_t address, std::span<const std::ui
     ++entry.stats.rejected;
     finish(address, tx, {}, hal::I2cStatus::unsupported, 0);
     return hal::I2cStatus::unsupported;
+  }
+  if (entry.hang_pending > 0) {
+    std::this_thread::sleep_for(std::chrono::nanoseconds(std::exchange(entry.hang_pending, 0)));
   }
   if (entry.device == nullptr || entry.nacks_pending > 0) {
     if (entry.nacks_pending > 0) --entry.nacks_pending;

@@ -134,6 +134,7 @@ void SimUnit::apply(const Fault& fault, hal::TimeNs t) {
     case FaultKind::sensor_reset: chip.power_on_reset(t); break;
     case FaultKind::stuck_data: chip.stick_data_until(t + fault.duration); break;
     case FaultKind::fifo_overflow: chip.force_fifo_overflow(t); break;
+    case FaultKind::bus_hang: bus_.inject_hang(config_.imu_address[target], fault.duration); break;
     case FaultKind::servo_stall:
     case FaultKind::servo_stop_short:
     case FaultKind::bias_step: world_->apply_fault(fault); break;

@@ -128,6 +128,7 @@ void World::apply_fault(const Fault& fault) {
     case FaultKind::sensor_reset:
     case FaultKind::stuck_data:
     case FaultKind::fifo_overflow:
+    case FaultKind::bus_hang:
       break;
   }
 }

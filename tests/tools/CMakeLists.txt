@@ -14,8 +14,9 @@ driftless_add_gtest(tools_tests
     help_examples_test.cpp
     signing_test.cpp
     power_cut_test.cpp
+    watchdog_test.cpp
   # recv's status line, live feed and --serve address are parts of the program, tested as such.
-  LIBS driftless::runfiles driftless::hal_posix driftless::unit_config driftless::recv_parts
+  LIBS driftless::runfiles driftless::hal_posix driftless::unit_config driftless::recv_parts driftless_app_supervision
   LABELS tools)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(DRIFTLESS_LIVE_VIEW)

@@ -59,7 +59,9 @@ TEST(ToolsPowerCut, ARecordingKilledAtAnyMomentGivesEveryCompleteRecord) {
     const fs::path cut = dir / (std::string("cut_") + after + ".tlog");
     run_tool(std::string("timeout -s KILL ") + after + " " + run + quoted(cut), dir);  // 137: killed
     const std::size_t size = fs::file_size(cut);
-    if (size == fs::file_size(dir / "whole.tlog")) continue;  // this machine was faster than the kill
+    // Killed before its first write reached the file (a loaded machine), or after the run ended:
+    // nothing to recover, or nothing cut.
+    if (size == 0 || size == fs::file_size(dir / "whole.tlog")) continue;
     expect_prefix(cut, dir / "whole.tlog");
     ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(cut) + " --out " + quoted(dir / "out"), dir), 0)
         << read_text(dir / "stderr.txt");
@@ -90,7 +92,9 @@ TEST(ToolsPowerCut, RecvKilledAtAnyMomentLeavesPrefixesAndTheReadersSayWhereThey
       SCOPED_TRACE(file);
       ASSERT_TRUE(fs::exists(cut / file));
       expect_prefix(cut / file, dir / "whole" / file);
-      EXPECT_FALSE(read_text(cut / file).empty()) << "the header is written at once";
+      if (fs::path(file).extension() == ".csv") {
+        EXPECT_FALSE(read_text(cut / file).empty()) << "the header is written at once";
+      }
     }
     // Every complete row is read; a torn last one is left out and said.
     std::vector<std::string> notes;

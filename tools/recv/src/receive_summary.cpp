@@ -42,6 +42,10 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
     summary_line(text, at, *counts.last_sample_seq);
   }
   if (counts.unit_tx_frames_dropped) summary_line(text, "frames the unit could not send", *counts.unit_tx_frames_dropped);
+  if (counts.unit_starts) {
+    summary_line(text, "unit starts", *counts.unit_starts);
+    summary_line(text, "  after an unclean end (restarts)", counts.unit_unclean_starts.value_or(0));
+  }
   summary_line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
   summary_line(text, "corrected rows without flags", counts.corrected_without_flags);
   return text;

@@ -42,6 +42,8 @@ struct UnitHealth {
   std::uint8_t servos_held_out = 0;  // bit i: the servo watch holds sensor i + 1 out
   std::uint8_t signing = 0;           // DRIFTLESS_STATUS.signing
   std::uint32_t rx_unauthenticated_commands = 0;
+  std::uint32_t starts = 0;          // DRIFTLESS_STATUS.starts (0: no state kept)
+  std::uint32_t unclean_starts = 0;
   // A sensor is not running, its data froze, or the servo watch holds it out: HEARTBEAT says
   // MAV_STATE_CRITICAL.
   bool critical = false;

@@ -42,6 +42,11 @@ class Superloop final : public CommandTarget {
 
   void set_observer(SampleObserver* observer) { observer_ = observer; }
   void set_frame_sink(FrameSink* sink) { publisher_.set_sink(sink); }
+  // What the program's state folder remembers, for DRIFTLESS_STATUS (a restart made visible).
+  void set_start_record(std::uint32_t starts, std::uint32_t unclean_starts) {
+    starts_ = starts;
+    unclean_starts_ = unclean_starts;
+  }
 
   // CommandTarget
   void set_rotation_enabled(bool enabled) override { rotation_enabled_ = enabled; }
@@ -96,6 +101,8 @@ class Superloop final : public CommandTarget {
   hal::TimeNs jitter_window_end_ns_ = 0;
   std::uint32_t jitter_window_max_us_ = 0;
   bool rotation_enabled_ = true;
+  std::uint32_t starts_ = 0;
+  std::uint32_t unclean_starts_ = 0;
   double schedule_time_s_ = 0.0;
   double last_sample_t_s_ = 0.0;
   bool have_sample_ = false;

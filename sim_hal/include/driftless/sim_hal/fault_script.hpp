@@ -17,6 +17,8 @@ enum class FaultKind {
   servo_stall,       // the servo stops where it is for `duration`
   servo_stop_short,  // the servo's next moves end `magnitude` rad short of the target
   bias_step,         // a shock: the sensor's bias steps by gyro_step/accel_step, in S_i
+  bus_hang,          // the sensor's next transaction does not return for `duration` of real
+                     // (wall-clock) time: a driver stuck in the kernel, a slave holding SCL
 };
 
 struct Fault {
@@ -24,7 +26,7 @@ struct Fault {
   FaultKind kind = FaultKind::i2c_nack;
   int target = 0;                    // sensor or servo index: 0 or 1
   int count = 1;                     // i2c_nack: transactions refused
-  hal::TimeNs duration = 0;          // stuck_data, servo_stall
+  hal::TimeNs duration = 0;          // stuck_data, servo_stall; bus_hang: wall-clock time
   double magnitude = 0.0;            // servo_stop_short: rad
   Eigen::Vector3d gyro_step_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_step_mps2 = Eigen::Vector3d::Zero();

@@ -66,6 +66,9 @@ class SimI2cBus final : public hal::I2cBus {
 
   // The device at `address` NACKs its next `count` transactions.
   void inject_nack(std::uint8_t address, int count);
+  // The next transaction to `address` blocks the caller for `wall_time` of real time (the
+  // virtual clock does not move): what a stuck driver does to the firmware's loop.
+  void inject_hang(std::uint8_t address, hal::TimeNs wall_time);
 
   const I2cDeviceStats& stats(std::uint8_t address) const { return entries_[address & 0x7F].stats; }
   I2cDeviceStats totals() const;
@@ -79,6 +82,7 @@ class SimI2cBus final : public hal::I2cBus {
     SimI2cDevice* device = nullptr;
     std::string name;
     int nacks_pending = 0;
+    hal::TimeNs hang_pending = 0;
     I2cDeviceStats stats;
   };
   bool shape_supported(std::size_t tx_bytes, std::size_t rx_bytes) const;

@@ -38,6 +38,8 @@ struct StreamRowCounts {
   std::optional<std::uint32_t> last_sample_seq;
   std::optional<double> last_sample_t_s;
   std::optional<std::uint32_t> unit_tx_frames_dropped;
+  std::optional<std::uint32_t> unit_starts;          // the latest STATUS's, when the unit keeps state
+  std::optional<std::uint32_t> unit_unclean_starts;
 };
 
 class StreamRows {
