@@ -169,7 +169,7 @@
       <field type="uint32_t[2]" name="servo_misplacements">Times each servo came to rest far from where it was sent, per servo.</field>
       <field type="uint8_t" name="servos_held_out" display="bitmask">Servos whose sensor the servo watch holds out of the output now: bit 0 servo 1, bit 1 servo 2.</field>
       <field type="uint8_t" name="signing" display="bitmask">MAVLink 2 signing: bit 0 the unit signs its stream, bit 1 it obeys only signed commands.</field>
-      <field type="uint32_t" name="rx_unauthenticated_commands">Commands refused because they were unsigned, wrongly signed, replayed or too old.</field>
+      <field type="uint32_t" name="rx_unauthenticated_commands">Commands refused because they were unsigned, replayed or too old, plus received signed frames of any message whose signature did not match the unit's key.</field>
       <field type="uint32_t" name="starts">Starts of the firmware this one included, as its state folder remembers them; 0 = it keeps no state.</field>
       <field type="uint32_t" name="unclean_starts">Of those, starts after a run that did not end cleanly (stalled and restarted, crashed, killed, power lost).</field>
     </message>

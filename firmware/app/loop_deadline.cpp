@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace driftless::app {
@@ -33,11 +34,16 @@ void LoopDeadlineMonitor::watch() {
 }
 
 void end_stalled_process(double stalled_s) {
-  std::fprintf(stderr,
-               "driftless: the loop has not completed an iteration for %.1f s (stuck in a driver or a wait): "
-               "ending with status %d so that the service restarts it\n",
-               stalled_s, kExitLoopStalled);
-  std::fflush(stderr);
+  // Not through stdio: the stuck loop may hold stderr's lock (a progress line to a blocked pipe).
+  char message[200];
+  const int n = std::snprintf(message, sizeof message,
+                              "driftless: the loop has not completed an iteration for %.1f s (stuck in a driver or a "
+                              "wait): ending with status %d so that the service restarts it\n",
+                              stalled_s, kExitLoopStalled);
+  if (n > 0) {
+    const ssize_t written = ::write(STDERR_FILENO, message, static_cast<std::size_t>(std::min(n, 199)));
+    static_cast<void>(written);  // nothing left to do if stderr is gone
+  }
   _exit(kExitLoopStalled);
 }
 

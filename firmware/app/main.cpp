@@ -30,14 +30,18 @@ int run_firmware(app::Options& options) {
 
   fw::Superloop loop(unit.board(link.stream()), config);
   std::optional<app::UnitStateFile> state = app::open_unit_state(options);
-  if (state) loop.set_start_record(state->record().starts, state->record().unclean_starts);
+  if (state) {
+    loop.set_start_record(state->record().starts, state->record().unclean_starts);
+    if (state->record().signing_timestamp > 0)
+      loop.set_signing_floor(state->record().signing_timestamp + app::kSigningRestartMarginTicks);
+  }
   app::OutputAverager averager(options.duration_s > 0 ? options.duration_s / 2.0 : 1e300);
   loop.set_observer(&averager);
   const std::unique_ptr<app::TlogRecorder> recorder = app::attach_recorder(options, loop, unit);
   app::start_unit(options, loop, unit);
-  const double wall_s = app::run_until_done(options, loop, unit);
+  const double wall_s = app::run_until_done(options, loop, unit, state ? &*state : nullptr);
   const int status = app::close_outputs(options, loop, unit, recorder.get());
-  if (state) state->mark_clean_end();
+  if (state) state->mark_clean_end(loop.signing_time_in_use());
 
   app::RunFacts facts;
   facts.title = run_title(options);

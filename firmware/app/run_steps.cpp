@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -60,7 +62,7 @@ std::chrono::milliseconds loop_deadline(const Options& o) {
   return std::chrono::milliseconds(static_cast<long long>(std::llround(std::min(s, 1e6) * 1000.0)));
 }
 
-double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit) {
+double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit, UnitStateFile* state) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -71,10 +73,14 @@ double run_until_done(const Options& o, fw::Superloop& loop, Unit& unit) {
   const hal::TimeNs end = o.duration_s > 0.0 ? hal::deadline_after(loop.boot_time(), o.duration_s) : INT64_MAX;
   ServiceNotifier service;
   LoopDeadlineMonitor monitor(loop_deadline(o), end_stalled_process);
+  std::atomic<std::uint64_t> signing_time{loop.signing_time_in_use()};
+  std::optional<SigningTimeSaver> saver;
+  if (state != nullptr) saver.emplace(*state, signing_time);
   service.ready();
   while (g_stop == 0 && clock.now() < end) {
     loop.iterate();
     monitor.progress();
+    signing_time.store(loop.signing_time_in_use(), std::memory_order_relaxed);
     service.loop_alive();
     if (show_progress && wall_seconds() >= next_progress_s) {
       next_progress_s += 0.5;

@@ -8,6 +8,7 @@
 #include "driftless/firmware/superloop.hpp"
 #include "tlog_recorder.hpp"
 #include "unit.hpp"
+#include "unit_state.hpp"
 
 namespace driftless::app {
 
@@ -22,7 +23,8 @@ void start_unit(const Options& options, fw::Superloop& loop, Unit& unit);
 // progress line on a terminal. Returns the wall-clock seconds it took.
 // How long the loop may go without completing an iteration (--loop-deadline, or the HAL's default).
 std::chrono::milliseconds loop_deadline(const Options& options);
-double run_until_done(const Options& options, fw::Superloop& loop, Unit& unit);
+// `state`: the unit's state file, to which the loop's signing time is saved while it runs.
+double run_until_done(const Options& options, fw::Superloop& loop, Unit& unit, UnitStateFile* state);
 
 // Hands the link what is still queued and closes the recording and the truth file. Returns the
 // exit status: 1 if an output could not be completed (each failure is reported).

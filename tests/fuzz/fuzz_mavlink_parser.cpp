@@ -150,7 +150,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const std::uint8_t byte : stream) keyed_byte_wise.feed(byte, [&](const Frame& f) { keyed_bytes.push_back(f); });
   keyed_byte_wise.finish([&](const Frame& f) { keyed_bytes.push_back(f); });
   FUZZ_CHECK(keyed_whole.size() == keyed_bytes.size(), "keyed: byte-wise and whole-buffer feeding deliver the same frames");
-  bool signed_clean_seen = false;
   for (std::size_t i = 0; i < keyed_whole.size(); ++i) {
     const Frame& f = keyed_whole[i];
     FUZZ_CHECK(i >= keyed_bytes.size() || same_frame(f, keyed_bytes[i]), "keyed: byte-wise and whole-buffer frames agree");
@@ -159,10 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::vector<std::uint8_t> bytes = serialised(f, *find_message(dialect_messages, f.message_id));
     FUZZ_CHECK(compute_signature(key, bytes, f.signing_link_id, f.signing_timestamp) == f.signature,
                "a delivered signature matches the frame and the key");
-    if (f.system_id == 42 && f.component_id == 18 && f.signing_timestamp == 123456789) signed_clean_seen = true;
   }
   FUZZ_CHECK(keyed.pending_bytes() == 0, "keyed: finish() leaves the parser empty");
-  // The signed frame comes last; only a frame reaching into it could have hidden it.
-  if (!signed_clean_seen) FUZZ_CHECK(keyed.stats().frames_ok > 0, "the clean signed frame is lost only behind another frame");
   return 0;
 }

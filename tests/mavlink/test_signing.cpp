@@ -153,10 +153,11 @@ TEST(MavlinkSigning, ReplayGuardFollowsTheSpecsRules) {
   EXPECT_EQ(guard.admit(1, 1, 1, now + 10), SignatureVerdict::accepted);  // another link: its own stream
   EXPECT_EQ(guard.local_timestamp(), now + 10);                              // follows the newest accepted
   EXPECT_EQ(guard.admit(1, 1, 0, now - 5), SignatureVerdict::accepted);     // its stream's newer one
-  // A full table gives way to the stream heard from least recently, and that one is then new.
+  // A full table gives way to the stream heard from least recently; its old frames stay refused.
   for (std::uint8_t link = 2; link < 2 + ReplayGuard::max_streams; ++link)
     EXPECT_EQ(guard.admit(2, 1, link, now + 100 + link), SignatureVerdict::accepted);
-  EXPECT_EQ(guard.admit(1, 1, 1, now + 11), SignatureVerdict::accepted);
+  EXPECT_EQ(guard.admit(1, 1, 1, now + 10), SignatureVerdict::replayed);  // evicted, not forgotten
+  EXPECT_EQ(guard.admit(1, 1, 1, now + 200), SignatureVerdict::accepted);
 }
 
 TEST(MavlinkSigning, UnsignedFramesAreJudgedUnsigned) {

@@ -54,7 +54,8 @@ TEST(ToolsPowerCut, ARecordingKilledAtAnyMomentGivesEveryCompleteRecord) {
   const std::string run = DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 1200 --seed 3 --quiet --record ";
   ASSERT_EQ(run_tool(run + quoted(dir / "whole.tlog"), dir), 0) << read_text(dir / "stderr.txt");
   int cut_inside_a_record = 0;
-  for (const char* after : {"0.15", "0.4", "0.9"}) {
+  int cuts_examined = 0;
+  for (const char* after : {"0.15", "0.4", "0.9", "1.5"}) {
     SCOPED_TRACE(after);
     const fs::path cut = dir / (std::string("cut_") + after + ".tlog");
     run_tool(std::string("timeout -s KILL ") + after + " " + run + quoted(cut), dir);  // 137: killed
@@ -62,6 +63,7 @@ TEST(ToolsPowerCut, ARecordingKilledAtAnyMomentGivesEveryCompleteRecord) {
     // Killed before its first write reached the file (a loaded machine), or after the run ended:
     // nothing to recover, or nothing cut.
     if (size == 0 || size == fs::file_size(dir / "whole.tlog")) continue;
+    ++cuts_examined;
     expect_prefix(cut, dir / "whole.tlog");
     ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(cut) + " --out " + quoted(dir / "out"), dir), 0)
         << read_text(dir / "stderr.txt");
@@ -74,7 +76,8 @@ TEST(ToolsPowerCut, ARecordingKilledAtAnyMomentGivesEveryCompleteRecord) {
     EXPECT_EQ(said, complete.end != size) << read_text(dir / "stderr.txt");
     if (complete.end != size) ++cut_inside_a_record;
   }
-  std::printf("kills that tore a record (reported): %d of 3\n", cut_inside_a_record);
+  EXPECT_GE(cuts_examined, 1) << "no kill landed inside the run: the test examined nothing";
+  std::printf("kills that tore a record (reported): %d of %d\n", cut_inside_a_record, cuts_examined);
 }
 
 TEST(ToolsPowerCut, RecvKilledAtAnyMomentLeavesPrefixesAndTheReadersSayWhereTheyTear) {
@@ -154,7 +157,9 @@ TEST(ToolsPowerCut, WithZeroIntervalsEveryRowIsOnTheDiskAsItIsWritten) {
     sync.after_write(out);
     EXPECT_EQ(fs::file_size(path), written);
   }
-  EXPECT_EQ(sync.syncs(), 5u);
+  sync.wait_for_syncs();
+  EXPECT_GE(sync.syncs(), 1u);  // asked of the sync thread, which may do several requests at once
+  EXPECT_LE(sync.syncs(), 5u);
 }
 
 }  // namespace

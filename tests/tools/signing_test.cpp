@@ -9,6 +9,7 @@
 #include <string>
 
 #include "driftless/mavlink/crc.hpp"
+#include "driftless/mavlink/signing.hpp"
 #include "driftless/runfiles/run_readers.hpp"
 #include "tools_test_support.hpp"
 
@@ -169,6 +170,42 @@ TEST(ToolsSigning, ADamagedFrameWhoseCrcMatchesIsStoppedByTheSignature) {
   const std::string again = read_text(dir / "stdout.txt");
   EXPECT_EQ(summary_count(again, "frames accepted"), summary_count(summary, "frames accepted")) << again;
   EXPECT_EQ(summary_count(again, "refused: signature wrong"), 0u) << again;
+}
+
+// The signing timestamps of a recording, as a keyed parser reads them.
+std::vector<std::uint64_t> signing_timestamps(const fs::path& tlog, const mav::SigningKey& key) {
+  std::ifstream in(tlog, std::ios::binary);
+  mav::TlogReader reader(in);
+  reader.set_signing_key(key);
+  mav::TlogRecord record;
+  std::vector<std::uint64_t> out;
+  while (reader.next(record) == mav::TlogReader::Status::record)
+    if (record.frame && record.frame->signature_verified) out.push_back(record.frame->signing_timestamp);
+  return out;
+}
+
+// A restarted unit must not sign (or accept) below what it used before the restart, or a command
+// captured before it could be replayed after it. The simulated unit starts its clock at the same
+// time on every run, so without its state folder the second run repeats the first's timestamps.
+TEST(ToolsSigning, ARestartedUnitNeverSignsBelowWhatItUsedBefore) {
+  const fs::path dir = scratch_dir();
+  write_key(dir / "unit.key", kUnitKey);
+  const mav::SigningKey key = *mav::parse_signing_key_hex(kUnitKey);
+  const std::string unit = DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 20 --quiet --signing-key " + quoted(dir / "unit.key");
+  for (const char* run : {"a", "b"}) {
+    ASSERT_EQ(run_tool(unit + " --state-dir " + quoted(dir) + " --record " + quoted(dir / (std::string(run) + ".tlog")), dir), 0)
+        << read_text(dir / "stderr.txt");
+  }
+  ASSERT_EQ(run_tool(unit + " --record " + quoted(dir / "stateless.tlog"), dir), 0);
+  const auto a = signing_timestamps(dir / "a.tlog", key);
+  const auto b = signing_timestamps(dir / "b.tlog", key);
+  const auto stateless = signing_timestamps(dir / "stateless.tlog", key);
+  ASSERT_GT(a.size(), 1000u);
+  ASSERT_GT(b.size(), 1000u);
+  EXPECT_GT(b.front(), a.back());
+  EXPECT_NE(read_text(dir / "unit-state").find("signing_timestamp " + std::to_string(b.back())), std::string::npos)
+      << read_text(dir / "unit-state");
+  EXPECT_EQ(stateless.front(), a.front());  // what the state folder prevents
 }
 
 TEST(ToolsSigning, ABadKeyFileOrACommandForAFileIsRefusedReadably) {

@@ -42,7 +42,7 @@ TEST(ToolsWatchdog, ALoopStuckPastItsDeadlineEndsWithStatus70AndTheNextStartSays
   // A clean end leaves a clean start behind it.
   ASSERT_EQ(run_tool(unit, dir), 0);
   EXPECT_EQ(read_text(dir / "stderr.txt").find("did not end cleanly"), std::string::npos);
-  EXPECT_EQ(read_text(dir / "unit-state"), "starts 3\nunclean_starts 1\nrunning 0\n");
+  EXPECT_EQ(read_text(dir / "unit-state"), "starts 3\nunclean_starts 1\nrunning 0\nsigning_timestamp 0\n");  // unsigned: no timestamp
   // A hang shorter than the deadline is ridden out.
   EXPECT_EQ(run_tool(unit + " --fault bus_hang@5:0.3 --loop-deadline 2", dir), 0) << read_text(dir / "stderr.txt");
 }

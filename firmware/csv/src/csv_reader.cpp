@@ -103,6 +103,7 @@ bool CsvReader::next_row() {
         torn_tail_ = TornTail{line_number_, line_.size()};
         return false;
       }
+      kept_unterminated_ = true;
       ++rows_read_;
       return true;
     }
@@ -222,6 +223,7 @@ NumericColumns read_all_rows(CsvReader& reader, const std::vector<std::string>& 
     for (std::size_t c = 0; c < indices.size(); ++c) table.values[c].push_back(reader.number(indices[c]));
   }
   if (reader.torn_tail()) table.torn_tail = describe_torn_tail(reader.file_name(), *reader.torn_tail());
+  table.kept_unterminated_last_row = reader.kept_unterminated_last_row();
   if (reader.rows_read() == 0) {
     throw CsvError(reader.file_name(), reader.line_number(), 0, "", "header but no data rows");
   }

@@ -91,11 +91,13 @@ SignatureVerdict ReplayGuard::admit(std::uint8_t system_id, std::uint8_t compone
     if (timestamp <= stream->last_timestamp) return SignatureVerdict::replayed;
   } else {
     if (timestamp + new_stream_tolerance_ticks < local_timestamp_) return SignatureVerdict::too_old;
+    if (timestamp <= evicted_floor_) return SignatureVerdict::replayed;
     if (stream_count_ < streams_.size()) {
       stream = &streams_[stream_count_++];
     } else {
       stream = &*std::min_element(streams_.begin(), streams_.end(),
                                   [](const StreamState& a, const StreamState& b) { return a.last_used < b.last_used; });
+      evicted_floor_ = std::max(evicted_floor_, stream->last_timestamp);
     }
     *stream = StreamState{system_id, component_id, link_id, 0, 0};
   }

@@ -165,8 +165,11 @@ TlogReader::Status TlogReader::next(TlogRecord& record) {
   // The record's frame is the one at its start; the parser may also find frames inside a frame
   // that failed its CRC (or inside a signature), which are no part of this record.
   const bool keep_frame = here.verified;
+  // Only a frame that is the whole record (with a key, a record whose signature failed is searched
+  // again, and a frame inside its payload is not the record's).
   const auto take_first = [&record, keep_frame](const Frame& frame) {
-    if (keep_frame && !record.frame) record.frame = frame;
+    if (keep_frame && !record.frame && frame_length_v2(frame.payload_length, frame.is_signed()) == record.frame_bytes.size())
+      record.frame = frame;
   };
   parser_.feed(record.frame_bytes, take_first);
   parser_.finish(take_first);

@@ -148,6 +148,11 @@ std::vector<allan::ColumnAnalysis> analyse(const Settings& settings) {
     }
     csv::NumericColumns table = csv::read_numeric_columns(file, wanted);
     if (table.torn_tail) std::fprintf(stderr, "driftless-allan: warning: %s\n", table.torn_tail->c_str());
+    if (table.kept_unterminated_last_row)
+      std::fprintf(stderr,
+                   "driftless-allan: warning: %s: the last row has no line break; it is used, but if the file's writer "
+                   "was cut off its last number may be short\n",
+                   file.c_str());
     if (settings.from_s) table = rows_from(table, settings.time_column, *settings.from_s, file);
     double tau0_s = 0.0;
     try {

@@ -19,6 +19,7 @@
 #include "bench_run.hpp"
 #include "bench_summary.hpp"
 #include "calibration_runs.hpp"
+#include "fault_campaign.hpp"
 #include "link_errors.hpp"
 #include "driftless/cli/cli.hpp"
 #include "driftless/cli/number_checks.hpp"
@@ -37,6 +38,12 @@ std::vector<std::string> split(const std::string& text) {
   while (std::getline(in, item, ',')) {
     if (!item.empty()) out.push_back(item);
   }
+  return out;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 
@@ -76,6 +83,7 @@ struct Settings {
   std::string command;  // as typed, for the report
   std::vector<std::string> modes;
   std::string link_errors;  // comma-separated bit-error rates: the link-error measurement instead
+  std::string faults;       // comma-separated fault kinds ("all"): the fault campaign instead
 
   bool want_fit() const { return std::find(modes.begin(), modes.end(), "fit") != modes.end(); }
 };
@@ -105,6 +113,10 @@ void describe_command_line(CLI::App& app, Settings& s) {
                  "1e-5,1e-4,1e-3), unsigned and signed, over --seeds streams of 300 s x --duration-scale; writes "
                  "link_errors.md")
       ->type_name("RATES");
+  app.add_option("--faults", s.faults,
+                 "instead of the accuracy runs: the fault campaign, each of these comma-separated kinds (or all: " +
+                     join_names(bench::fault_campaign_kinds()) + ") at a random moment of a lab run per seed; writes faults.md")
+      ->type_name("KINDS");
   app.add_option("--oracle-fitted", s.oracle_fitted,
                  "experiment: comma-separated calibration terms the oracle of calibrated runs takes from the fitted calibration "
                  "instead of the truth: " + terms);
@@ -330,8 +342,31 @@ int link_error_benchmark(const Settings& s) {
   return cli::kSuccess;
 }
 
+int fault_campaign(const Settings& s) {
+  bench::FaultCampaignSettings settings;
+  const std::vector<std::string> known = bench::fault_campaign_kinds();
+  settings.kinds = s.faults == "all" ? known : split(s.faults);
+  for (const std::string& kind : settings.kinds)
+    if (std::find(known.begin(), known.end(), kind) == known.end())
+      throw bad_request("--faults: unknown kind '" + kind + "' (known: " + join_names(known) + ")");
+  settings.seeds = s.seeds;
+  settings.first_seed = s.first_seed;
+  settings.jobs = s.jobs;
+  std::error_code ec;
+  std::filesystem::create_directories(s.out_dir, ec);
+  if (ec) throw cli::Stop{cli::kBadOutput, "error: " + s.out_dir + ": cannot create the output folder: " + ec.message()};
+  const std::vector<bench::FaultRun> runs = bench::run_fault_campaign(settings);
+  for (const auto& r : runs)
+    if (!r.error.empty()) throw cli::Stop{cli::kBadCommandLine, "error: a run could not start: " + r.error};
+  const std::string markdown = bench::fault_campaign_markdown(settings, runs, s.command);
+  write_file(std::filesystem::path(s.out_dir) / "faults.md", markdown);
+  std::fputs(markdown.c_str(), stdout);
+  return cli::kSuccess;
+}
+
 int benchmark(Settings& s) {
   if (!s.link_errors.empty()) return link_error_benchmark(s);
+  if (!s.faults.empty()) return fault_campaign(s);
   check_modes(s);
   s.firmware = cli::unit_config_or_stop(kProgram, s.config_path);
   const UnitCalibrations units = calibrate_units(s);

@@ -95,6 +95,9 @@ CommandSender::CommandSender(std::vector<UnitCommand> commands, const std::optio
 
 void CommandSender::on_frame(const mav::Frame& frame, bool admitted) {
   if (!admitted) return;
+  // The spec: the newest accepted timestamp becomes ours, so a unit whose clock runs ahead of the
+  // laptop's does not take our commands for old ones.
+  if (signing_ && frame.signature_verified) encoder_.set_signing_time(frame.signing_timestamp + 1);
   if (!unit_ && mav::decode<mav::msg::Heartbeat>(frame)) unit_ = {frame.system_id, frame.component_id};
   if (done()) return;
   const auto ack = mav::decode<mav::msg::CommandAck>(frame);
@@ -137,7 +140,7 @@ std::vector<std::string> CommandSender::outcomes() const {
       line += unit_ ? "not sent (the reception ended first)" : "not sent (no HEARTBEAT from the unit)";
     } else {
       line += "no answer after " + std::to_string(s.attempts) + " attempt(s)";
-      line += signing_ ? " (is --signing-key the unit's key?)"
+      line += signing_ ? " (is --signing-key the unit's key, and is the laptop's clock right?)"
                        : " (a unit with a signing key obeys only signed commands: give --signing-key)";
     }
     lines.push_back(line);

@@ -102,6 +102,7 @@ class StreamPublisher {
   const StreamRates& rates() const { return rates_; }
   std::uint64_t frames_encoded() const { return encoder_.frames_encoded(); }
   mav::Encoder& encoder() { return encoder_; }
+  const mav::Encoder& encoder_const() const { return encoder_; }
   void enable_signing(const mav::SigningKey& key, std::uint8_t link_id, std::uint64_t timestamp) {
     encoder_.enable_signing(key, link_id, timestamp);
   }

@@ -47,6 +47,16 @@ class Superloop final : public CommandTarget {
     starts_ = starts;
     unclean_starts_ = unclean_starts;
   }
+  // No signing timestamp at or below `timestamp` is used or accepted from now on (the one saved
+  // before a restart, so that commands captured before it cannot be replayed).
+  void set_signing_floor(std::uint64_t timestamp) {
+    publisher_.set_signing_time(timestamp);
+    commands_.advance_signing_time(timestamp);
+  }
+  // The newest signing timestamp used or accepted so far (to be saved).
+  std::uint64_t signing_time_in_use() const {
+    return std::max(publisher_.encoder_const().last_signing_timestamp(), commands_.signing_time());
+  }
 
   // CommandTarget
   void set_rotation_enabled(bool enabled) override { rotation_enabled_ = enabled; }

@@ -68,6 +68,9 @@ class CsvReader {
   // except for a last row cut off by its writer (see ReaderOptions), which ends the file: torn_tail().
   bool next_row();
   [[nodiscard]] const std::optional<TornTail>& torn_tail() const { return torn_tail_; }
+  // The last row had no line break and was kept (a file that may be hand-made): if its writer was
+  // cut off, its last number may be short.
+  [[nodiscard]] bool kept_unterminated_last_row() const { return kept_unterminated_; }
 
   // 1-based line number of the current row in the file.
   std::size_t line_number() const { return line_number_; }
@@ -93,6 +96,7 @@ class CsvReader {
   std::size_t line_number_ = 0;
   std::size_t rows_read_ = 0;
   bool line_terminated_ = true;
+  bool kept_unterminated_ = false;
   std::optional<TornTail> torn_tail_;
 };
 
@@ -101,6 +105,7 @@ struct NumericColumns {
   std::vector<std::string> names;
   std::vector<std::vector<double>> values;  // values[c][row]
   std::optional<std::string> torn_tail;     // describe_torn_tail() of a last row cut off
+  bool kept_unterminated_last_row = false;  // CsvReader::kept_unterminated_last_row()
   std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
   const std::vector<double>& column(std::string_view name) const;
 };

@@ -89,6 +89,9 @@ class ReplayGuard {
   std::array<StreamState, max_streams> streams_{};
   std::size_t stream_count_ = 0;
   std::uint64_t admissions_ = 0;
+  // The newest timestamp of a stream that gave way: a stream not in the table must be newer, so
+  // that evicting a stream does not let its old frames in again.
+  std::uint64_t evicted_floor_ = 0;
   std::uint64_t local_timestamp_;
 };
 

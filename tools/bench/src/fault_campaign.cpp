@@ -1,0 +1,259 @@
+#include "fault_campaign.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <thread>
+
+#include "driftless/firmware/superloop.hpp"
+#include "driftless/sim_board/filter_bias_truth.hpp"
+#include "driftless/sim_board/sim_board.hpp"
+#include "driftless/sim_hal/scenarios.hpp"
+#include "calibration_runs.hpp"
+
+namespace driftless::bench {
+namespace {
+
+constexpr double kRunAfterFaultS = 600.0;
+constexpr double kCleanForS = 10.0;
+constexpr std::uint16_t kAbnormalFlags = est::output_flags::degraded | est::output_flags::timing_anomaly |
+                                         est::output_flags::filter_recovered | est::output_flags::servo_fault;
+
+struct KindInfo {
+  const char* name;
+  sim::FaultKind kind;
+};
+constexpr std::array<KindInfo, 7> kKinds{{
+    {"i2c_nack", sim::FaultKind::i2c_nack},
+    {"sensor_reset", sim::FaultKind::sensor_reset},
+    {"stuck_data", sim::FaultKind::stuck_data},
+    {"fifo_overflow", sim::FaultKind::fifo_overflow},
+    {"servo_stall", sim::FaultKind::servo_stall},
+    {"servo_stop_short", sim::FaultKind::servo_stop_short},
+    {"bias_step", sim::FaultKind::bias_step},
+}};
+
+// The fault as a user would inject it (driftless --fault's parameters), with longer stalls.
+std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int target) {
+  for (const KindInfo& k : kKinds) {
+    if (name != k.name) continue;
+    sim::Fault f;
+    f.kind = k.kind;
+    f.at = hal::from_seconds(at_s);
+    f.target = target;
+    switch (k.kind) {
+      case sim::FaultKind::i2c_nack: f.count = 10; break;
+      case sim::FaultKind::stuck_data: f.duration = hal::from_seconds(0.5); break;
+      case sim::FaultKind::servo_stall: f.duration = hal::from_seconds(30.0); break;
+      case sim::FaultKind::servo_stop_short: f.magnitude = 10.0 * std::numbers::pi / 180.0; break;
+      case sim::FaultKind::bias_step: f = sim::shock_fault(f.at, target); break;
+      default: break;
+    }
+    return f;
+  }
+  return std::nullopt;
+}
+
+// Everything DRIFTLESS_STATUS counts that a fault can raise.
+std::uint64_t health_counts(const fw::Superloop& loop) {
+  std::uint64_t sum = loop.counters().pairing_losses + loop.counters().repeated_samples_withheld +
+                      loop.counters().sensor_restarts + loop.counters().data_ready_timeouts;
+  for (int i = 0; i < 2; ++i) {
+    const drv::Mpu6050Counters& c = loop.imu(i).counters();
+    sum += c.bus_nacks + c.bus_errors + c.fifo_overflows + c.stuck_data + c.resets + c.fifo_flushes;
+    sum += loop.estimator().servo_watch().uncommanded_motions(i) + loop.estimator().servo_watch().misplacements(i);
+  }
+  return sum;
+}
+
+class FaultWatch final : public fw::SampleObserver {
+ public:
+  FaultWatch(FaultRun& run, const fw::Superloop& loop, const simboard::FilterBiasTruth& truth)
+      : run_(run), loop_(loop), truth_(truth) {}
+
+  // The estimates against the truth each time both servos rest at an end (the truth cannot say
+  // what a filter should hold while a horn moves); the last such comparison is the run's.
+  void set_truth(const sim::TruthSample& t) {
+    const std::optional<simboard::FilterBias> truth = truth_.at(t);
+    if (!truth) return;
+    const auto& g = loop_.estimator().gyro_filter();
+    const auto& a = loop_.estimator().accel_filter();
+    double worst = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      worst = std::max(worst, ((g.bias(i) - truth->gyro[k]).array().abs() / g.sigma(i).array()).maxCoeff());
+      worst = std::max(worst, ((a.bias(i) - truth->accel[k]).array().abs() / a.sigma(i).array()).maxCoeff());
+    }
+    run_.worst_bias_sigmas = worst;
+  }
+
+  void on_sample(const fw::StreamSample& sample, const est::EstimatorOutput& out) override {
+    const double t = static_cast<double>(sample.time_usec) / 1e6;
+    const std::uint64_t counts = health_counts(loop_);
+    const bool abnormal = (out.flags & kAbnormalFlags) != 0;
+    if (t < run_.fault_at_s) {
+      counts_before_ = counts;
+      last_t_ = t;
+      return;
+    }
+    if (last_t_) run_.longest_gap_s = std::max(run_.longest_gap_s, t - *last_t_);
+    last_t_ = t;
+    const bool counted = counts != counts_before_;
+    if (!run_.detected_after_s && (abnormal || counted)) run_.detected_after_s = t - run_.fault_at_s;
+    run_.output_flagged = run_.output_flagged || abnormal;
+    run_.counted = run_.counted || counted;
+    if (abnormal) {
+      clean_since_.reset();
+    } else if (!clean_since_) {
+      clean_since_ = t;
+    }
+    if (!run_.clean_after_s && clean_since_ && run_.detected_after_s && t - *clean_since_ >= kCleanForS)
+      run_.clean_after_s = *clean_since_ - run_.fault_at_s;
+  }
+
+
+ private:
+  FaultRun& run_;
+  const fw::Superloop& loop_;
+  const simboard::FilterBiasTruth& truth_;
+  std::uint64_t counts_before_ = 0;
+  std::optional<double> last_t_;
+  std::optional<double> clean_since_;
+};
+
+FaultRun run_one(const std::string& kind, std::uint64_t seed, const est::Calibration& calibration) {
+  FaultRun run;
+  run.kind = kind;
+  run.seed = seed;
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + std::hash<std::string>{}(kind));
+  run.fault_at_s = std::uniform_real_distribution<double>(240.0, 480.0)(rng);
+  run.target = static_cast<int>(rng() % 2);
+  auto scenario = sim::make_scenario("lab", sim::UnitPreset::datasheet);
+  if (kind != "none") {
+    const auto fault = make_fault(kind, run.fault_at_s, run.target);
+    if (!fault) {
+      run.error = "unknown fault kind " + kind;
+      return run;
+    }
+    scenario->unit.faults.push_back(*fault);
+  }
+  scenario->unit.unit_seed = seed;
+  fw::UnitConfig config;
+  est::apply_calibration(calibration, config.estimator);
+  simboard::SimBoard sim(scenario->unit, config, seed);
+  const simboard::FilterBiasTruth truth(config.estimator, sim.unit().calibration_truth());
+  fw::Superloop loop(sim.board(), config);
+  FaultWatch watch(run, loop, truth);
+  sim.add_truth_sink([&watch](const sim::TruthSample& t) { watch.set_truth(t); });
+  loop.set_observer(&watch);
+  if (!loop.start(run.error)) return run;
+  // The fault script runs on the simulator's clock; the stream's time starts at the loop's boot.
+  run.fault_at_s -= hal::to_seconds(loop.boot_time());
+  sim.run_until(loop, hal::from_seconds(run.fault_at_s + kRunAfterFaultS) + loop.boot_time());
+  return run;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::string seconds(double s) { return std::isnan(s) ? "–" : fmt::format("{:.2f}", s); }
+
+}  // namespace
+
+std::vector<std::string> fault_campaign_kinds() {
+  std::vector<std::string> names{"none"};
+  for (const KindInfo& k : kKinds) names.emplace_back(k.name);
+  return names;
+}
+
+std::vector<FaultRun> run_fault_campaign(const FaultCampaignSettings& s) {
+  // Each unit calibrated first, from a rig run with its own noise, as a user's unit is.
+  std::vector<UnitCalibration> calibrations(static_cast<std::size_t>(s.seeds));
+  {
+    std::atomic<int> next{0};
+    const auto calibrate = [&] {
+      for (int k = next++; k < s.seeds; k = next++) {
+        const std::uint64_t seed = s.first_seed + static_cast<std::uint64_t>(k);
+        calibrations[static_cast<std::size_t>(k)] = calibrate_unit(sim::UnitPreset::datasheet, "none", seed, seed + 1'000'000);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < std::max(1, s.jobs); ++j) pool.emplace_back(calibrate);
+    for (auto& t : pool) t.join();
+  }
+  std::vector<std::pair<std::string, std::uint64_t>> plan;
+  for (const std::string& kind : s.kinds)
+    for (int k = 0; k < s.seeds; ++k) plan.emplace_back(kind, s.first_seed + static_cast<std::uint64_t>(k));
+  std::vector<FaultRun> runs(plan.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < plan.size(); i = next++) {
+      const UnitCalibration& c = calibrations[plan[i].second - s.first_seed];
+      if (c.error.empty()) {
+        runs[i] = run_one(plan[i].first, plan[i].second, c.calibration);
+      } else {
+        runs[i].kind = plan[i].first;
+        runs[i].error = c.error;
+      }
+      const std::lock_guard lock(print);
+      std::fprintf(stderr, "[fault %zu/%zu] %s seed %llu%s%s\n", i + 1, plan.size(), plan[i].first.c_str(),
+                   static_cast<unsigned long long>(plan[i].second), runs[i].error.empty() ? "" : " ERROR: ",
+                   runs[i].error.c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, s.jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  return runs;
+}
+
+std::string fault_campaign_markdown(const FaultCampaignSettings& s, const std::vector<FaultRun>& runs,
+                                    const std::string& command) {
+  std::string md = "# Fault campaign\n\n`" + command + "`\n\n";
+  md += fmt::format(
+      "Lab scenario, datasheet sensors, each unit calibrated from a rig run of its own (firmware defaults otherwise), "
+      "{} seeds per kind; each fault at a random "
+      "moment 240–480 s into the run, on sensor or servo 1 or 2 at random; the run goes on 600 s after it. "
+      "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered) or DRIFTLESS_STATUS "
+      "health counter (I2C errors, resets, FIFO overflows or flushes, freezes, pairing losses, servo watch) after the "
+      "fault. Clean: the output without those flags for 10 s, counted from when it became clean. Gap: the longest "
+      "time between two output samples from the fault on. Bias: the largest |estimate − truth| / σ over all 24 bias "
+      "states at the end.\n\n",
+      s.seeds);
+  md += "| fault | runs | detected | detected after (median / max) s | output flagged | clean after (median / max) s "
+        "| longest gap s | bias ≤ 3σ at the end | worst bias σ |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& kind : s.kinds) {
+    std::vector<double> detect, clean, gaps, sigmas;
+    int total = 0, detected = 0, flagged = 0, within = 0;
+    for (const FaultRun& r : runs) {
+      if (r.kind != kind || !r.error.empty()) continue;
+      ++total;
+      if (r.detected_after_s) {
+        ++detected;
+        detect.push_back(*r.detected_after_s);
+      }
+      if (r.output_flagged) ++flagged;
+      if (r.clean_after_s) clean.push_back(*r.clean_after_s);
+      gaps.push_back(r.longest_gap_s);
+      sigmas.push_back(r.worst_bias_sigmas);
+      if (r.worst_bias_sigmas <= 3.0) ++within;
+    }
+    const auto max_of = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+    md += fmt::format("| {} | {} | {} | {} / {} | {} | {} / {} | {} | {} | {:.1f} |\n", kind, total, detected,
+                      seconds(median(detect)), seconds(max_of(detect)), flagged, seconds(median(clean)),
+                      seconds(max_of(clean)), seconds(max_of(gaps)), within, max_of(sigmas));
+  }
+  return md;
+}
+
+}  // namespace driftless::bench
