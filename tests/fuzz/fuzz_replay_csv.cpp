@@ -1,7 +1,8 @@
 // driftless-replay's raw.csv input (replay_inputs.cpp over the run-folder reader and the CSV
 // reader) on arbitrary text, strict and with --skip-bad-rows. Checked: only csv::CsvError escapes;
 // the strict read delivers a prefix of the skipping read, bit for bit; with skipping, delivered and
-// skipped rows add up to the non-blank data lines; sample indices count up from 1; an error names
+// skipped rows and a torn last line (left out: its writer was cut off) add up to the non-blank data
+// lines; sample indices count up from 1; an error names
 // the table.
 #include <bit>
 #include <cstddef>
@@ -41,6 +42,7 @@ struct Read {
   std::size_t skipped = 0;
   bool failed = false;
   bool header_failed = false;
+  bool torn_tail = false;  // a last line without its line break, left out (its writer was cut off)
 };
 
 Read read(const csv::CsvText& table, bool skip_bad_rows) {
@@ -54,6 +56,7 @@ Read read(const csv::CsvText& table, bool skip_bad_rows) {
     });
     FUZZ_CHECK(report.samples == r.t_bits.size(), "the report counts the samples delivered");
     r.skipped = report.skipped.count;
+    r.torn_tail = report.skipped.torn_tail.has_value();
     FUZZ_CHECK(skip_bad_rows || r.skipped == 0, "nothing is skipped unless asked");
   } catch (const csv::CsvError& e) {
     FUZZ_CHECK(std::string(e.what()).find(table.name) == 0, "an error starts with the table's name");
@@ -77,7 +80,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < strict.t_bits.size(); ++i)
     FUZZ_CHECK(strict.t_bits[i] == skipping.t_bits[i], "the strict read is a prefix of the skipping read");
   const std::size_t lines = non_blank_data_lines(table.text);
-  FUZZ_CHECK(skipping.t_bits.size() + skipping.skipped == lines, "every non-blank data line is delivered or skipped");
+  FUZZ_CHECK(strict.torn_tail == skipping.torn_tail || strict.failed, "both reads see the same torn tail");
+  FUZZ_CHECK(skipping.t_bits.size() + skipping.skipped + (skipping.torn_tail ? 1 : 0) == lines,
+             "every non-blank data line is delivered, skipped or the torn tail");
   FUZZ_CHECK(strict.failed == (skipping.skipped > 0), "the strict read fails exactly when a row had to be skipped");
   return 0;
 }

@@ -270,6 +270,31 @@ TEST(ToolsRunfiles, ARawRowMustBeFiniteInOrderAndEachSensorWholeOrMissing) {
   EXPECT_EQ(column_of(row, std::nullopt), "g1_x");
 }
 
+// Found by fuzz_replay_csv: a raw.csv whose last line lost its line break (its writer was cut off)
+// is read to the row before it, strict or skipping, and the torn line is said, not counted as
+// skipped.
+TEST(ToolsRunfiles, ARawFileCutOffInItsLastRowIsReadToTheRowBefore) {
+  const fs::path dir = scratch_dir();
+  {
+    run::RawWriter writer(dir / "raw.csv");
+    for (double t : {1.0, 1.005, 1.010}) writer.write(good_raw_row(t));
+    writer.close();
+  }
+  std::string text = read_text(dir / "raw.csv");
+  text.resize(text.size() - 20);  // into the last row
+  for (const bool skip : {false, true}) {
+    run::RawReader reader(csv::CsvText{text, "cut/raw.csv"}, run::ReadOptions{.skip_bad_rows = skip});
+    run::RawRow row;
+    std::size_t rows = 0;
+    while (reader.next(row)) ++rows;
+    EXPECT_EQ(rows, 2u);
+    EXPECT_EQ(reader.skipped().count, 0u);
+    ASSERT_TRUE(reader.skipped().torn_tail.has_value());
+    EXPECT_NE(reader.skipped().torn_tail->find("cut/raw.csv: ends inside line 4"), std::string::npos)
+        << *reader.skipped().torn_tail;
+  }
+}
+
 TEST(ToolsRunfiles, RawReaderRefusesARowOutOfOrderOrCountsItWhenSkipping) {
   const fs::path dir = scratch_dir();
   {
