@@ -15,6 +15,7 @@
 #include "driftless/sim_board/sim_board.hpp"
 #include "driftless/sim_hal/scenarios.hpp"
 #include "calibration_runs.hpp"
+#include "parallel_for.hpp"
 
 namespace driftless::bench {
 namespace {
@@ -177,42 +178,28 @@ std::vector<std::string> fault_campaign_kinds() {
 std::vector<FaultRun> run_fault_campaign(const FaultCampaignSettings& s) {
   // Each unit calibrated first, from a rig run with its own noise, as a user's unit is.
   std::vector<UnitCalibration> calibrations(static_cast<std::size_t>(s.seeds));
-  {
-    std::atomic<int> next{0};
-    const auto calibrate = [&] {
-      for (int k = next++; k < s.seeds; k = next++) {
-        const std::uint64_t seed = s.first_seed + static_cast<std::uint64_t>(k);
-        calibrations[static_cast<std::size_t>(k)] = calibrate_unit(sim::UnitPreset::datasheet, "none", seed, seed + 1'000'000);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int j = 0; j < std::max(1, s.jobs); ++j) pool.emplace_back(calibrate);
-    for (auto& t : pool) t.join();
-  }
+  parallel_for(calibrations.size(), s.jobs, [&](std::size_t k) {
+    const std::uint64_t seed = s.first_seed + k;
+    calibrations[k] = calibrate_unit(sim::UnitPreset::datasheet, "none", seed, seed + 1'000'000);
+  });
   std::vector<std::pair<std::string, std::uint64_t>> plan;
   for (const std::string& kind : s.kinds)
     for (int k = 0; k < s.seeds; ++k) plan.emplace_back(kind, s.first_seed + static_cast<std::uint64_t>(k));
   std::vector<FaultRun> runs(plan.size());
-  std::atomic<std::size_t> next{0};
   std::mutex print;
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < plan.size(); i = next++) {
-      const UnitCalibration& c = calibrations[plan[i].second - s.first_seed];
-      if (c.error.empty()) {
-        runs[i] = run_one(plan[i].first, plan[i].second, c.calibration);
-      } else {
-        runs[i].kind = plan[i].first;
-        runs[i].error = c.error;
-      }
-      const std::lock_guard lock(print);
-      std::fprintf(stderr, "[fault %zu/%zu] %s seed %llu%s%s\n", i + 1, plan.size(), plan[i].first.c_str(),
-                   static_cast<unsigned long long>(plan[i].second), runs[i].error.empty() ? "" : " ERROR: ",
-                   runs[i].error.c_str());
+  parallel_for(plan.size(), s.jobs, [&](std::size_t i) {
+    const UnitCalibration& c = calibrations[plan[i].second - s.first_seed];
+    if (c.error.empty()) {
+      runs[i] = run_one(plan[i].first, plan[i].second, c.calibration);
+    } else {
+      runs[i].kind = plan[i].first;
+      runs[i].error = c.error;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, s.jobs); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    const std::lock_guard lock(print);
+    std::fprintf(stderr, "[fault %zu/%zu] %s seed %llu%s%s\n", i + 1, plan.size(), plan[i].first.c_str(),
+                 static_cast<unsigned long long>(plan[i].second), runs[i].error.empty() ? "" : " ERROR: ",
+                 runs[i].error.c_str());
+  });
   return runs;
 }
 

@@ -21,6 +21,7 @@
 #include "calibration_runs.hpp"
 #include "fault_campaign.hpp"
 #include "link_errors.hpp"
+#include "parallel_for.hpp"
 #include "driftless/cli/cli.hpp"
 #include "driftless/cli/number_checks.hpp"
 #include "driftless/cli/unit_config_step.hpp"
@@ -137,17 +138,7 @@ void check_modes(Settings& s) {
     throw bad_request("--oracle-fitted needs calibrated runs (--calibration fit): only they have a fitted calibration");
 }
 
-// Runs work(i) for i in [0, count) on `jobs` threads.
-template <typename Work>
-void parallel_for(std::size_t count, int jobs, Work&& work) {
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) work(i);
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-}
+using bench::parallel_for;
 
 // One calibration per unit (preset × variant × seed), fitted from a rig run with its own noise.
 struct UnitKey {
