@@ -172,6 +172,11 @@
       <field type="uint32_t" name="rx_unauthenticated_commands">Commands refused because they were unsigned, replayed or too old, plus received signed frames of any message whose signature did not match the unit's key.</field>
       <field type="uint32_t" name="starts">Starts of the firmware this one included, as its state folder remembers them; 0 = it keeps no state.</field>
       <field type="uint32_t" name="unclean_starts">Of those, starts after a run that did not end cleanly (stalled and restarted, crashed, killed, power lost).</field>
+      <field type="uint32_t" name="servo_errors">Servo commands the PWM output did not take (the PCA9685 not answering, a sysfs PWM write failing); each is tried again.</field>
+      <field type="uint32_t" name="pwm_i2c_errors">Failed I2C transfers to the PCA9685.</field>
+      <field type="uint32_t" name="pwm_restarts">Times the PCA9685 was found to have lost its configuration (a brown-out) and was set up again.</field>
+      <field type="uint32_t" name="data_ready_timeouts">Times no data-ready edge came within three sample periods (a dead INT line); the unit then reads on its own.</field>
+      <field type="uint32_t" name="data_ready_spurious">Data-ready edges off the sample grid, which no sample raised (crosstalk, a loose wire); ignored.</field>
     </message>
   </messages>
 </mavlink>

@@ -40,8 +40,8 @@ Mpu6050::PollResult Mpu6050::read_running(std::span<ImuSample> out, hal::TimeNs 
   if (now >= next_health_check_) {
     next_health_check_ = now + config_.health_check_interval;
     const Mpu6050Fault f = check_next_register();
-    if (f == Mpu6050Fault::config_mismatch) {
-      ++counters_.config_mismatches;
+    if (f == Mpu6050Fault::config_mismatch || f == Mpu6050Fault::whoami_mismatch) {
+      ++(f == Mpu6050Fault::config_mismatch ? counters_.config_mismatches : counters_.whoami_mismatches);
       fail(f, now);
       return {0, f, false};
     }
@@ -55,14 +55,21 @@ Mpu6050::PollResult Mpu6050::read_running(std::span<ImuSample> out, hal::TimeNs 
   return config_.mode == ReadMode::fifo ? read_fifo(out, now) : read_data_ready(out, now);
 }
 
-// One register per call keeps the check's bus cost to one short read per interval. In FIFO
-// mode the rotation also visits INT_STATUS for a FIFO_OFLOW the count alone might not show.
+// One register per call keeps the check's bus cost to one short read per interval. The rotation
+// also visits WHO_AM_I (another chip answering at this address after a swap or a bus fault makes
+// everything it returns meaningless) and, in FIFO mode, INT_STATUS for a FIFO_OFLOW the count
+// alone might not show.
 Mpu6050Fault Mpu6050::check_next_register() {
-  const std::size_t slots = table_.size() + (config_.mode == ReadMode::fifo ? 1 : 0);
+  const std::size_t slots = table_.size() + 1 + (config_.mode == ReadMode::fifo ? 1 : 0);
   const std::size_t index = next_checked_;
   next_checked_ = (next_checked_ + 1) % slots;
   std::uint8_t value = 0;
   if (index == table_.size()) {
+    if (const Mpu6050Fault f = read(Register::WHO_AM_I, std::span(&value, 1)); f != Mpu6050Fault::none) return f;
+    last_who_am_i_ = value;
+    return value == kWhoAmI ? Mpu6050Fault::none : Mpu6050Fault::whoami_mismatch;
+  }
+  if (index == table_.size() + 1) {
     if (const Mpu6050Fault f = read(Register::INT_STATUS, std::span(&value, 1)); f != Mpu6050Fault::none) return f;
     return (value & INT_STATUS_BIT::FIFO_OFLOW_INT) != 0 ? Mpu6050Fault::fifo_overflow : Mpu6050Fault::none;
   }

@@ -110,6 +110,20 @@ Pca9685Status Pca9685::init() {
   return Pca9685Status::ok;
 }
 
+Pca9685Status Pca9685::check() {
+  if (!initialized_) return Pca9685Status::not_initialized;
+  std::uint8_t mode1 = 0;
+  std::uint8_t prescale = 0;
+  Pca9685Status s = read(Register::MODE1, mode1);
+  if (s == Pca9685Status::ok) s = read(Register::PRE_SCALE, prescale);
+  if (s != Pca9685Status::ok) return s;
+  if ((mode1 & (MODE1_BIT::SLEEP | MODE1_BIT::AI)) != MODE1_BIT::AI || prescale != prescale_) {
+    ++counters_.readback_mismatches;
+    return Pca9685Status::readback_mismatch;
+  }
+  return Pca9685Status::ok;
+}
+
 Pca9685Status Pca9685::set_channel_ticks(std::uint8_t channel, std::uint16_t on, std::uint16_t off) {
   if (!initialized_) return Pca9685Status::not_initialized;
   if (channel >= kChannelCount) return Pca9685Status::bad_channel;

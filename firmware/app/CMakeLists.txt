@@ -35,14 +35,20 @@ find_package(Threads REQUIRED)
 target_link_libraries(driftless_app_supervision PUBLIC Threads::Threads)
 driftless_target_options(driftless_app_supervision)
 
+# The simulated unit's faults as a user writes them (--fault, [[fault]]), a library so tests read them.
+add_library(driftless_app_faults STATIC fault_option.cpp fault_table.cpp)
+target_include_directories(driftless_app_faults PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(driftless_app_faults PUBLIC driftless::sim_hal driftless::unit_config PRIVATE tomlplusplus::tomlplusplus)
+driftless_target_options(driftless_app_faults)
+
 add_executable(driftless
   main.cpp command_line.cpp setup_steps.cpp unit.cpp run_steps.cpp run_summary.cpp tlog_recorder.cpp paced_stream.cpp
-  fault_option.cpp ${service_notify_source})
+  ${service_notify_source})
 if(SYSTEMD_INCLUDE_DIR AND SYSTEMD_LIBRARY)
   target_include_directories(driftless PRIVATE ${SYSTEMD_INCLUDE_DIR})
   target_link_libraries(driftless PRIVATE ${SYSTEMD_LIBRARY})
 endif()
-target_link_libraries(driftless PRIVATE driftless_app_supervision)
+target_link_libraries(driftless PRIVATE driftless_app_supervision driftless_app_faults)
 target_link_libraries(driftless PRIVATE
   driftless::firmware_core driftless::sim_board driftless::recording driftless::hardware_board driftless::hal_posix
   driftless::cli CLI11::CLI11 fmt::fmt)

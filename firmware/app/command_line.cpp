@@ -51,7 +51,8 @@ void describe_command_line(CLI::App& cli, Options& o) {
   cli.add_flag("--quiet", o.quiet, "no progress line");
   cli.add_option("--fault", o.faults,
                  "simulated unit only, repeatable: inject KIND@T[:D[:TARGET]] at T s for D s into sensor/servo TARGET "
-                 "(1 or 2, default 1); KIND: " + fault_kind_names())
+                 "(1, 2 or both, default 1); KIND: " + fault_kind_names() + ". A [[fault]] table in --config sets every parameter "
+                 "(docs/firmware.md)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->check([](const std::string& spec) {

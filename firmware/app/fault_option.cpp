@@ -1,23 +1,13 @@
 #include "fault_option.hpp"
 
-#include <array>
 #include <charconv>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "driftless/sim_hal/scenarios.hpp"
 
 namespace driftless::app {
 namespace {
-
-constexpr std::array kKinds{sim::FaultKind::i2c_nack,      sim::FaultKind::sensor_reset,     sim::FaultKind::stuck_data,
-                            sim::FaultKind::fifo_overflow, sim::FaultKind::servo_stall,      sim::FaultKind::servo_stop_short,
-                            sim::FaultKind::bias_step,     sim::FaultKind::bus_hang};
-
-bool lasts(sim::FaultKind kind) {
-  return kind == sim::FaultKind::stuck_data || kind == sim::FaultKind::servo_stall || kind == sim::FaultKind::bus_hang;
-}
 
 std::optional<double> seconds_of(std::string_view text) {
   double value = 0.0;
@@ -38,8 +28,15 @@ std::string_view take_field(std::string_view& rest) {
 
 std::string fault_kind_names() {
   std::string names;
-  for (const sim::FaultKind kind : kKinds) names += (names.empty() ? "" : ", ") + std::string(sim::to_string(kind));
+  for (const sim::FaultKind kind : sim::kAllFaultKinds) names += (names.empty() ? "" : ", ") + std::string(sim::to_string(kind));
   return names;
+}
+
+std::optional<int> fault_target_from(std::string_view text) {
+  if (text == "1") return 0;
+  if (text == "2") return 1;
+  if (text == "both") return sim::kBothTargets;
+  return std::nullopt;
 }
 
 std::optional<sim::Fault> parse_fault(std::string_view spec, std::string& error) {
@@ -49,47 +46,29 @@ std::optional<sim::Fault> parse_fault(std::string_view spec, std::string& error)
   };
   const auto at = spec.find('@');
   if (at == std::string_view::npos) return fail("no @T");
-  sim::Fault fault;
   const std::string_view kind_name = spec.substr(0, at);
-  bool known = false;
-  for (const sim::FaultKind kind : kKinds) {
-    if (sim::to_string(kind) == kind_name) {
-      fault.kind = kind;
-      known = true;
-    }
-  }
-  if (!known) return fail("unknown kind '" + std::string(kind_name) + "'; choose one of " + fault_kind_names());
+  const std::optional<sim::FaultKind> kind = sim::fault_kind_by_name(kind_name);
+  if (!kind) return fail("unknown kind '" + std::string(kind_name) + "'; choose one of " + fault_kind_names());
 
   std::string_view rest = spec.substr(at + 1);
   const std::optional<double> t_s = seconds_of(take_field(rest));
   if (!t_s || *t_s < 0.0) return fail("T must be a finite number of seconds, 0 or more");
-  fault.at = hal::from_seconds(*t_s);
-
   const std::string_view duration_text = take_field(rest);
+  const std::string_view target_text = take_field(rest);
+  if (!rest.empty()) return fail("too many fields");
+  int target = 0;
+  if (!target_text.empty()) {
+    const std::optional<int> t = fault_target_from(target_text);
+    if (!t) return fail("TARGET must be 1, 2 or both");
+    if (sim::bus_wide(*kind)) return fail(std::string(kind_name) + " acts on the whole bus: it takes no TARGET");
+    target = *t;
+  }
+  sim::Fault fault = sim::typical_fault(*kind, hal::from_seconds(*t_s), target);
   if (!duration_text.empty()) {
-    if (!lasts(fault.kind)) return fail(std::string(kind_name) + " takes no duration D (leave it empty: KIND@T::TARGET)");
+    if (!sim::lasts(*kind)) return fail(std::string(kind_name) + " takes no duration D (leave it empty: KIND@T::TARGET)");
     const std::optional<double> d_s = seconds_of(duration_text);
     if (!d_s || *d_s <= 0.0) return fail("D must be a finite number of seconds above 0");
     fault.duration = hal::from_seconds(*d_s);
-  } else if (lasts(fault.kind)) {
-    fault.duration = hal::from_seconds(fault.kind == sim::FaultKind::stuck_data ? 0.1 : 10.0);
-  }
-
-  const std::string_view target_text = take_field(rest);
-  if (target_text == "2") fault.target = 1;
-  else if (!target_text.empty() && target_text != "1") return fail("TARGET must be 1 or 2");
-  if (!rest.empty()) return fail("too many fields");
-
-  switch (fault.kind) {
-    case sim::FaultKind::i2c_nack: fault.count = 10; break;
-    case sim::FaultKind::servo_stop_short: fault.magnitude = 10.0 * std::numbers::pi / 180.0; break;
-    case sim::FaultKind::bias_step: {
-      const sim::Fault shock = sim::shock_fault(fault.at, fault.target);
-      fault.gyro_step_radps = shock.gyro_step_radps;
-      fault.accel_step_mps2 = shock.accel_step_mps2;
-      break;
-    }
-    default: break;
   }
   try {
     sim::validate(fault);

@@ -60,9 +60,10 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
                      c.pairs, loop.pairer().unpaired_drops(), loop.pairer().overflow_drops(), overflows, i2c, resets, freezes,
                      c.repeated_samples_withheld, c.pairing_losses);
   out += fmt::format("  frames: {} encoded, {} recorded, {} dropped by a full link, {} link stalls; {} loop overruns, "
-                     "{} data-ready timeouts, {} servo command errors\n",
+                     "{} data-ready timeouts, {} spurious data-ready edges, {} servo command errors, PCA9685 set up again "
+                     "{} times\n",
                      loop.publisher().frames_encoded(), facts.frames_recorded, loop.tx().frames_dropped(), facts.link_stalls,
-                     c.overruns, c.data_ready_timeouts, c.servo_errors);
+                     c.overruns, c.data_ready_timeouts, c.data_ready_spurious, c.servo_errors, c.pwm_restarts);
   const auto& g = loop.estimator().gyro_filter();
   const auto& a = loop.estimator().accel_filter();
   out += fmt::format("  filter: gyro {} updates ({} gated, {} recoveries), accel {} updates ({} gated, {} recoveries); "

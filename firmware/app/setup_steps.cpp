@@ -7,6 +7,7 @@
 
 #include "driftless/cli/cli.hpp"
 #include "fault_option.hpp"
+#include "fault_table.hpp"
 #include "driftless/cli/unit_config_step.hpp"
 #include "driftless/firmware/link_report.hpp"
 #include "driftless/firmware/signing_key_file.hpp"
@@ -53,6 +54,8 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
     if (!o.truth_path.empty()) throw cli::Stop{cli::kBadCommandLine, "--truth exists only for the simulated unit (--hal sim)"};
     if (o.unit_seed) throw cli::Stop{cli::kBadCommandLine, "--unit-seed exists only for the simulated unit (--hal sim)"};
     if (!o.faults.empty()) throw cli::Stop{cli::kBadCommandLine, "--fault exists only for the simulated unit (--hal sim)"};
+    if (!o.config_path.empty() && !load_fault_tables_file(o.config_path).faults.empty())
+      throw cli::Stop{cli::kBadCommandLine, o.config_path + ": [[fault]] tables exist only for the simulated unit (--hal sim)"};
     return std::nullopt;
   }
   const auto preset = sim::preset_by_name(o.preset);
@@ -64,6 +67,15 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
                     "unknown --scenario '" + o.scenario + "'; choose one of " + cli::join(sim::scenario_names())};
   if (o.duration_s < 0.0) o.duration_s = scenario->default_duration_s;
   scenario->unit.unit_seed = o.unit_seed;
+  if (!o.config_path.empty()) {
+    const FaultTableLoad tables = load_fault_tables_file(o.config_path);
+    if (!tables.issues.empty()) {
+      for (const fw::ConfigIssue& issue : tables.issues) cli::report(kProgram, fw::format_issue(issue));
+      throw cli::Stop{cli::kBadCommandLine, fmt::format("{} has {} problem(s) in its [[fault]] tables; nothing was done",
+                                                        o.config_path, tables.issues.size())};
+    }
+    scenario->unit.faults.insert(scenario->unit.faults.end(), tables.faults.begin(), tables.faults.end());
+  }
   for (const std::string& spec : o.faults) {
     std::string error;
     const std::optional<sim::Fault> fault = parse_fault(spec, error);

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "toml_table_reader.hpp"
+#include "driftless/firmware/toml_table_reader.hpp"
 
 namespace driftless::fw {
 namespace {
@@ -219,17 +219,7 @@ CalibrationLoad load_calibration_text(const std::string& text, const std::string
   return result;
 }
 
-CalibrationLoad load_calibration_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    CalibrationLoad result;
-    result.issues.push_back({path, 0, "(file)", "cannot be read (does it exist, and may this user read it?)"});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_calibration_text(text.str(), path);
-}
+CalibrationLoad load_calibration_file(const std::string& path) { return detail::load_file<CalibrationLoad>(path, load_calibration_text); }
 
 std::string format_calibration_file(const CalibrationFile& file) {
   const std::uint32_t id = est::calibration_id(file.calibration);

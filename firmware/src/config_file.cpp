@@ -13,7 +13,7 @@
 #include <toml++/toml.h>
 
 #include "driftless/firmware/signing_key_file.hpp"
-#include "toml_table_reader.hpp"
+#include "driftless/firmware/toml_table_reader.hpp"
 
 namespace driftless::fw {
 namespace {
@@ -126,6 +126,9 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     if (!c.calibration.file.empty() && named.is_relative())
       c.calibration.file = (std::filesystem::path(file).parent_path() / named).lexically_normal().string();
   });
+  // [[fault]]: the simulated unit's fault script, read by the driftless program (fault_table.hpp);
+  // the unit itself has no use for it.
+  top.table_array("fault");
   section("hardware", [&](TableReader& r) {
     r.text("i2c_bus", c.hardware.i2c_bus);
     r.text("gpio_chip", c.hardware.gpio_chip);
@@ -207,16 +210,6 @@ ConfigLoad load_config_text(const std::string& text, const std::string& source_n
   return result;
 }
 
-ConfigLoad load_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ConfigLoad result;
-    result.issues.push_back({path, 0, "(file)", "cannot be read (does it exist, and may this user read it?)"});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_config_text(text.str(), path);
-}
+ConfigLoad load_config_file(const std::string& path) { return detail::load_file<ConfigLoad>(path, load_config_text); }
 
 }  // namespace driftless::fw

@@ -182,6 +182,11 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.rx_unauthenticated_commands = health.rx_unauthenticated_commands;
     m.starts = health.starts;
     m.unclean_starts = health.unclean_starts;
+    m.servo_errors = counters.servo_errors;
+    m.pwm_i2c_errors = health.pwm_i2c_errors;
+    m.pwm_restarts = counters.pwm_restarts;
+    m.data_ready_timeouts = counters.data_ready_timeouts;
+    m.data_ready_spurious = counters.data_ready_spurious;
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

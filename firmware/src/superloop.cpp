@@ -110,6 +110,7 @@ void Superloop::iterate() {
   wait_for_data();
   const hal::TimeNs woke = board_.clock->now();
   read_sensors();
+  watch_pwm_chip();
   SamplePair pair;
   while (pairer_.pop(pair)) process(&pair.sensor[0], &pair.sensor[1]);
   // Pairing that has failed must not stop the stream silently: it is flagged (HEARTBEAT critical,
@@ -159,7 +160,14 @@ void Superloop::wait_for_data() {
   if (hal::EdgeInput* line = board_.data_ready[0]) {
     hal::EdgeEvent event{};
     switch (line->wait_edge(3 * period_ns_, event)) {
-      case hal::EdgeWait::edge: track_jitter(event.timestamp); break;
+      case hal::EdgeWait::edge:
+        if (on_sample_grid(event.timestamp)) {
+          track_jitter(event.timestamp);
+        } else {
+          ++counters_.data_ready_spurious;
+          return;  // reading on it is harmless, but it is no sample's edge: no wait, no jitter
+        }
+        break;
       case hal::EdgeWait::timeout: ++counters_.data_ready_timeouts; break;
       case hal::EdgeWait::error:
         ++counters_.data_ready_errors;
@@ -173,7 +181,34 @@ void Superloop::wait_for_data() {
   if (next_poll_ns_ < clock.now()) next_poll_ns_ = clock.now() + period_ns_;  // fell far behind: resync
 }
 
+// A sample's edge comes a whole number of periods after the last one (missed edges leave
+// whole periods out); the chips' clocks are within 0.1 %, far inside the quarter period allowed.
+bool Superloop::on_sample_grid(hal::TimeNs edge) const {
+  if (last_grid_edge_ns_ == 0 || edge < last_grid_edge_ns_) return true;
+  const hal::TimeNs since = edge - last_grid_edge_ns_;
+  // Far from the last one the grid is no longer known to a quarter period: accept, start again.
+  if (since > 20 * period_ns_) return true;
+  const hal::TimeNs phase = since % period_ns_;
+  return since >= period_ns_ / 2 && std::min(phase, period_ns_ - phase) <= period_ns_ / 4;
+}
+
+void Superloop::watch_pwm_chip() {
+  if (!pca_) return;
+  const hal::TimeNs now = board_.clock->now();
+  if (now < next_pwm_check_ns_ && counters_.servo_errors == servo_errors_checked_) return;
+  next_pwm_check_ns_ = now + hal::kNsPerSecond;
+  servo_errors_checked_ = counters_.servo_errors;
+  if (pca_->check() != drv::Pca9685Status::readback_mismatch) return;  // fine, or not answering yet
+  if (pca_->init() != drv::Pca9685Status::ok) return;
+  ++counters_.pwm_restarts;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (servo_[i]->enabled() && servo_[i]->enable() != drv::ServoStatus::ok) ++counters_.servo_errors;
+  }
+  servo_errors_checked_ = counters_.servo_errors;
+}
+
 void Superloop::track_jitter(hal::TimeNs edge) {
+  last_grid_edge_ns_ = edge;
   if (expected_edge_ns_ != 0) {
     const auto deviation_us = static_cast<std::uint32_t>(std::llabs(edge - expected_edge_ns_) / 1000);
     jitter_window_max_us_ = std::max(jitter_window_max_us_, deviation_us);
@@ -303,6 +338,7 @@ UnitHealth Superloop::health() const {
   h.rx_unauthenticated_commands = commands_.unauthenticated_total();
   h.starts = starts_;
   h.unclean_starts = unclean_starts_;
+  if (pca_) h.pwm_i2c_errors = pca_->counters().bus_nacks + pca_->counters().bus_errors;
   h.signing = static_cast<std::uint8_t>((publisher_.signing() ? 1u : 0u) | (commands_.accepts_unsigned() ? 0u : 2u));
   h.calibration_id = estimator_.config().calibration_id;
   const auto& watch = estimator_.servo_watch();

@@ -121,6 +121,7 @@ std::uint8_t Mpu6050Model::read_register(std::uint8_t reg, hal::TimeNs t) {
       fifo_count_latched_ = static_cast<std::uint16_t>(fifo_count_);
       return static_cast<std::uint8_t>(fifo_count_latched_ >> 8);
     case reg::FIFO_COUNTL: return static_cast<std::uint8_t>(fifo_count_latched_ & 0xFF);
+    case reg::WHO_AM_I: return t < foreign_until_ ? foreign_who_am_i_ : bank_.get(reg);
     case reg::INT_STATUS: {
       const std::uint8_t status = bank_.get(reg::INT_STATUS);
       clear_interrupt_status(t);
@@ -185,6 +186,13 @@ void Mpu6050Model::signal_path_reset(std::uint8_t paths) {
     accel_sum_.setZero();
   }
   bank_.set(reg::SIGNAL_PATH_RESET, 0);
+}
+
+void Mpu6050Model::flip_register_bits(std::uint8_t reg, std::uint8_t mask, hal::TimeNs t) {
+  bank_.set(reg, static_cast<std::uint8_t>(bank_.get(reg) ^ mask));
+  // Clocking and filters follow their registers at once, as the die's logic does.
+  if (reg == reg::CONFIG || reg == reg::PWR_MGMT_1 || reg == reg::SMPLRT_DIV) update_clocking(t);
+  if (reg == reg::INT_PIN_CFG) drive_pin(t);
 }
 
 void Mpu6050Model::power_on_reset(hal::TimeNs t) {

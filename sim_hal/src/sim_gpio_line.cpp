@@ -16,12 +16,21 @@ void SimGpioLine::drive(bool level, hal::TimeNs t) {
   level_ = level;
   const hal::Edge edge = level ? hal::Edge::rising : hal::Edge::falling;
   ++edges_;
-  if (!selected(edge)) return;
+  if (!selected(edge) || t < suppressed_until_) return;
+  enqueue(hal::EdgeEvent{t, edge});
+}
+
+void SimGpioLine::inject_spurious_edge(hal::TimeNs t) {
+  ++spurious_;
+  enqueue(hal::EdgeEvent{t, select_ == EdgeSelect::falling ? hal::Edge::falling : hal::Edge::rising});
+}
+
+void SimGpioLine::enqueue(hal::EdgeEvent event) {
   if (queued_ >= kEventQueueDepth) {
     ++dropped_;
     return;
   }
-  queue_[(head_ + queued_) % kEventQueueDepth] = hal::EdgeEvent{t, edge};
+  queue_[(head_ + queued_) % kEventQueueDepth] = event;
   ++queued_;
 }
 

@@ -36,6 +36,11 @@ void SimI2cBus::inject_hang(std::uint8_t address, hal::TimeNs wall_time) {
   if (wall_time > 0) entries_[address & 0x7F].hang_pending = wall_time;
 }
 
+void SimI2cBus::make_absent_until(std::uint8_t address, hal::TimeNs end) {
+  Entry& entry = entries_[address & 0x7F];
+  entry.absent_until = std::max(entry.absent_until, end);
+}
+
 I2cDeviceStats SimI2cBus::totals() const {
   I2cDeviceStats sum;
   for (const Entry& e : entries_) {
@@ -44,6 +49,7 @@ I2cDeviceStats SimI2cBus::totals() const {
     sum.bytes_read += e.stats.bytes_read;
     sum.nacks += e.stats.nacks;
     sum.rejected += e.stats.rejected;
+    sum.bus_errors += e.stats.bus_errors;
   }
   return sum;
 }
@@ -107,7 +113,12 @@ hal::I2cStatus SimI2cBus::transfer(std::uint8_t address, std::span<const std::ui
   if (entry.hang_pending > 0) {
     std::this_thread::sleep_for(std::chrono::nanoseconds(std::exchange(entry.hang_pending, 0)));
   }
-  if (entry.device == nullptr || entry.nacks_pending > 0) {
+  if (clock_.now() < held_low_until_) {
+    ++entry.stats.bus_errors;
+    finish(address, tx, {}, hal::I2cStatus::bus_error, transfer_duration(0, 0));
+    return hal::I2cStatus::bus_error;
+  }
+  if (entry.device == nullptr || entry.nacks_pending > 0 || clock_.now() < entry.absent_until) {
     if (entry.nacks_pending > 0) --entry.nacks_pending;
     ++entry.stats.nacks;
     finish(address, tx, {}, hal::I2cStatus::nack_address, transfer_duration(0, 0));

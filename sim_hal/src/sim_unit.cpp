@@ -1,6 +1,7 @@
 #include "driftless/sim_hal/sim_unit.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,8 @@ namespace driftless::sim {
 namespace {
 // Random stream of the chips' clock offsets, apart from the physics' streams (0x100..0x6FF).
 constexpr std::uint64_t kChipClockStream = 0x700;
+// Streams of the spurious data-ready edges, one per line.
+constexpr std::uint64_t kSpuriousEdgeStream = 0x800;
 
 void check_index(int i, const char* what) {
   if (i != 0 && i != 1) throw std::out_of_range(std::string("SimUnit: ") + what + " index must be 0 or 1");
@@ -82,6 +85,8 @@ SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
     imus_[i] = std::make_unique<Mpu6050Model>(*world_, chip);
     lines_[i] = std::make_unique<SimGpioLine>(clock_, config.data_ready_edges[i]);
     imus_[i]->connect_interrupt(lines_[i].get());
+    spurious_edges_[i] = std::make_unique<SpuriousEdges>(*lines_[i], seed, static_cast<int>(i));
+    clock_.add_device(*spurious_edges_[i]);
     clock_.add_device(*imus_[i]);
     bus_.attach(config.imu_address[i], *imus_[i], i == 0 ? "MPU6050 sensor 1" : "MPU6050 sensor 2");
   }
@@ -125,9 +130,49 @@ void SimUnit::FaultRunner::run_event(hal::TimeNs t) {
   unit_.apply(fault, t);
 }
 
+SimUnit::SpuriousEdges::SpuriousEdges(SimGpioLine& line, std::uint64_t seed, int sensor)
+    : line_(line), rng_(seed, kSpuriousEdgeStream + static_cast<std::uint64_t>(sensor)) {}
+
+void SimUnit::SpuriousEdges::start(hal::TimeNs t, hal::TimeNs duration, double rate_hz) {
+  rate_hz_ = rate_hz;
+  end_ = t + duration;
+  next_ = t + draw_interval();
+  if (next_ >= end_) next_ = kNever;
+}
+
+// Poisson arrivals: exponential intervals, at least 1 ns apart.
+hal::TimeNs SimUnit::SpuriousEdges::draw_interval() {
+  const double interval_s = -std::log(1.0 - rng_.uniform()) / rate_hz_;
+  return std::max<hal::TimeNs>(1, static_cast<hal::TimeNs>(interval_s * 1e9));
+}
+
+void SimUnit::SpuriousEdges::run_event(hal::TimeNs t) {
+  line_.inject_spurious_edge(t);
+  next_ = t + draw_interval();
+  if (next_ >= end_) next_ = kNever;
+}
+
 void SimUnit::apply(const Fault& fault, hal::TimeNs t) {
-  check_index(fault.target, "fault target");
-  const auto target = static_cast<std::size_t>(fault.target);
+  switch (fault.kind) {
+    case FaultKind::bus_low: bus_.hold_low_until(t + fault.duration); break;
+    case FaultKind::pwm_gone:
+      pwm_.power_on_reset();  // outputs off the moment power goes
+      forward_servo_pulses(t);
+      bus_.make_absent_until(config_.pwm_address, t + fault.duration);
+      break;
+    default:
+      if (fault.target == kBothTargets) {
+        apply_to(fault, 0, t);
+        apply_to(fault, 1, t);
+      } else {
+        check_index(fault.target, "fault target");
+        apply_to(fault, static_cast<std::size_t>(fault.target), t);
+      }
+  }
+  ++faults_applied_;
+}
+
+void SimUnit::apply_to(const Fault& fault, std::size_t target, hal::TimeNs t) {
   Mpu6050Model& chip = *imus_[target];
   switch (fault.kind) {
     case FaultKind::i2c_nack: bus_.inject_nack(config_.imu_address[target], fault.count); break;
@@ -135,11 +180,21 @@ void SimUnit::apply(const Fault& fault, hal::TimeNs t) {
     case FaultKind::stuck_data: chip.stick_data_until(t + fault.duration); break;
     case FaultKind::fifo_overflow: chip.force_fifo_overflow(t); break;
     case FaultKind::bus_hang: bus_.inject_hang(config_.imu_address[target], fault.duration); break;
+    case FaultKind::wrong_whoami: chip.answer_who_am_i_until(fault.who_am_i, t + fault.duration); break;
+    case FaultKind::register_corrupt: chip.flip_register_bits(fault.register_address, fault.xor_mask, t); break;
+    case FaultKind::drdy_missing: lines_[target]->suppress_edges_until(t + fault.duration); break;
+    case FaultKind::drdy_spurious: spurious_edges_[target]->start(t, fault.duration, fault.rate_hz); break;
     case FaultKind::servo_stall:
     case FaultKind::servo_stop_short:
-    case FaultKind::bias_step: world_->apply_fault(fault); break;
+    case FaultKind::bias_step: {
+      Fault one = fault;
+      one.target = static_cast<int>(target);
+      world_->apply_fault(one);
+      break;
+    }
+    case FaultKind::bus_low:
+    case FaultKind::pwm_gone: break;  // bus-wide: apply() handles them
   }
-  ++faults_applied_;
 }
 
 void SimUnit::forward_servo_pulses(hal::TimeNs t) {

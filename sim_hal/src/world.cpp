@@ -129,7 +129,13 @@ void World::apply_fault(const Fault& fault) {
     case FaultKind::stuck_data:
     case FaultKind::fifo_overflow:
     case FaultKind::bus_hang:
-      break;
+    case FaultKind::bus_low:
+    case FaultKind::wrong_whoami:
+    case FaultKind::register_corrupt:
+    case FaultKind::pwm_gone:
+    case FaultKind::drdy_missing:
+    case FaultKind::drdy_spurious:
+      break;  // the chip models' faults, not the physics'
   }
 }
 

@@ -24,8 +24,8 @@ TEST(BenchFaultCampaign, TheTableCountsWhatEachRunShowed) {
   runs[3].detected_after_s = 0.03;
   runs[3].worst_bias_sigmas = 4.0;
   const std::string md = fault_campaign_markdown(settings, runs, "driftless-bench --faults none,stuck_data");
-  EXPECT_NE(md.find("| none | 2 | 0 | – / – | 0 | – / – | 0.00 | 2 | 2.0 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| stuck_data | 2 | 2 | 0.03 / 0.03 | 1 | 0.50 / 0.50 | 0.02 | 1 | 4.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| none | 2 | – | 0 | – / – | 0 | – / – | 0.00 | 2 | 2.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| stuck_data | 2 | 2 / 0 / 0 | 2 | 0.03 / 0.03 | 1 | 0.50 / 0.50 | 0.02 | 1 | 4.0 |"), std::string::npos) << md;
   EXPECT_EQ(fault_campaign_kinds().front(), "none");
 }
 

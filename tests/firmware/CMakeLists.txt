@@ -7,7 +7,7 @@ target_compile_definitions(firmware_config_tests PRIVATE
 
 driftless_add_gtest(firmware_loop_tests
   SOURCES superloop_test.cpp sample_clock_test.cpp sample_pairer_test.cpp commands_test.cpp float_rounding_test.cpp link_report_test.cpp
-    servo_fault_test.cpp filter_bias_truth_test.cpp
+    servo_fault_test.cpp filter_bias_truth_test.cpp field_fault_test.cpp
   LIBS driftless::firmware_core driftless::sim_board
   LABELS firmware)
 
@@ -22,4 +22,9 @@ add_dependencies(firmware_end_to_end_tests driftless)
 driftless_add_gtest(firmware_loop_allocation_tests
   SOURCES loop_allocation_test.cpp
   LIBS driftless::firmware_core driftless::sim_board
+  LABELS firmware)
+
+driftless_add_gtest(firmware_fault_tests
+  SOURCES fault_table_test.cpp
+  LIBS driftless_app_faults driftless::unit_config
   LABELS firmware)

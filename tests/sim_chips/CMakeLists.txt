@@ -9,6 +9,7 @@ driftless_add_gtest(sim_chips_tests
     test_mpu6050_dlpf.cpp
     test_pca9685.cpp
     test_sim_unit.cpp
+    test_field_faults.cpp
     test_calibration_rig_unit.cpp
   LIBS driftless::sim_hal
   LABELS sim_chips)

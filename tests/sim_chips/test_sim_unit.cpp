@@ -188,7 +188,7 @@ namespace {
 TEST(SimChipsSimUnit, BadFaultsAndIndicesAreRejectedClearly) {
   SimUnitConfig config;
   Fault bad;
-  bad.target = 2;
+  bad.target = 3;  // 0, 1, or both (kBothTargets = 2)
   config.faults = {bad};
   EXPECT_THROW(SimUnit(config, 1), std::invalid_argument);
   SimUnit unit(SimUnitConfig{}, 1);

@@ -2,6 +2,7 @@
 // with a clear message when malformed, and injected where and when they say.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -19,7 +20,7 @@ TEST(ToolsFaultOption, AMalformedFaultIsRefusedWithStatusTwoSayingWhy) {
            {"stuck_data@nan", "T must be a finite number"},
            {"stuck_data@1:0", "D must be a finite number of seconds above 0"},
            {"i2c_nack@1:2", "i2c_nack takes no duration"},
-           {"servo_stall@1:2:3", "TARGET must be 1 or 2"},
+           {"servo_stall@1:2:3", "TARGET must be 1, 2 or both"},
            {"servo_stall@1:2:1:4", "too many fields"}}) {
     EXPECT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 1 --fault '" + spec + "'", dir), 2) << spec;
     EXPECT_NE(read_text(dir / "stderr.txt").find(why), std::string::npos) << spec << ": " << read_text(dir / "stderr.txt");
@@ -43,6 +44,31 @@ TEST(ToolsFaultOption, AnInjectedServoStallIsFoundByTheServoWatch) {
   ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 45 --quiet", dir), 0);
   EXPECT_NE(read_text(dir / "stdout.txt").find("servo 1 turned uncommanded 0 times, rested misplaced 0 times; servo 2 0 and 0"),
             std::string::npos);
+}
+
+// The configuration's [[fault]] tables reach the simulated unit with their parameters; a wrong
+// one stops the program before it starts, with the file, the line and the field.
+TEST(ToolsFaultOption, FaultTablesInTheConfigurationAreInjectedAndTheirMistakesRefused) {
+  const fs::path dir = scratch_dir();
+  const fs::path config = dir / "unit.toml";
+  {
+    std::ofstream out(config);
+    out << "[[fault]]\nkind = \"drdy_spurious\"\nat_s = 2\nduration_s = 2\nrate_hz = 100\n";
+  }
+  ASSERT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 6 --quiet --config " + quoted(config), dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::string out = read_text(dir / "stdout.txt");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"((\d+) spurious data-ready edges)"))) << out;
+  EXPECT_GT(std::stoi(m[1].str()), 100) << out;  // ~200 injected, those near the sample grid pass
+  EXPECT_LT(std::stoi(m[1].str()), 300) << out;
+  {
+    std::ofstream out_file(config);
+    out_file << "[[fault]]\nkind = \"drdy_spurious\"\nat_s = 2\ncount = 4\n";
+  }
+  EXPECT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 6 --quiet --config " + quoted(config), dir), 2);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("unit.toml:4: fault[1].count: drdy_spurious takes no count"), std::string::npos)
+      << read_text(dir / "stderr.txt");
 }
 
 }  // namespace

@@ -25,45 +25,42 @@ constexpr double kCleanForS = 10.0;
 constexpr std::uint16_t kAbnormalFlags = est::output_flags::degraded | est::output_flags::timing_anomaly |
                                          est::output_flags::filter_recovered | est::output_flags::servo_fault;
 
-struct KindInfo {
-  const char* name;
-  sim::FaultKind kind;
-};
-constexpr std::array<KindInfo, 7> kKinds{{
-    {"i2c_nack", sim::FaultKind::i2c_nack},
-    {"sensor_reset", sim::FaultKind::sensor_reset},
-    {"stuck_data", sim::FaultKind::stuck_data},
-    {"fifo_overflow", sim::FaultKind::fifo_overflow},
-    {"servo_stall", sim::FaultKind::servo_stall},
-    {"servo_stop_short", sim::FaultKind::servo_stop_short},
-    {"bias_step", sim::FaultKind::bias_step},
-}};
+// The campaign's kinds: the simulator's (sim::kAllFaultKinds) but bus_hang, which blocks real time
+// and ends the program by design (docs/reliability.md, Watchdog), and the sensor kinds on both
+// sensors at once ("_both").
+constexpr std::string_view kBothSuffix = "_both";
+constexpr std::array<sim::FaultKind, 2> kOnBoth{sim::FaultKind::sensor_reset, sim::FaultKind::stuck_data};
 
-// The fault as a user would inject it (driftless --fault's parameters), with longer stalls.
-std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int target) {
-  for (const KindInfo& k : kKinds) {
-    if (name != k.name) continue;
-    sim::Fault f;
-    f.kind = k.kind;
-    f.at = hal::from_seconds(at_s);
-    f.target = target;
-    switch (k.kind) {
-      case sim::FaultKind::i2c_nack: f.count = 10; break;
-      case sim::FaultKind::stuck_data: f.duration = hal::from_seconds(0.5); break;
-      case sim::FaultKind::servo_stall: f.duration = hal::from_seconds(30.0); break;
-      case sim::FaultKind::servo_stop_short: f.magnitude = 10.0 * std::numbers::pi / 180.0; break;
-      case sim::FaultKind::bias_step: f = sim::shock_fault(f.at, target); break;
-      default: break;
-    }
-    return f;
+std::vector<std::string> campaign_kinds() {
+  std::vector<std::string> names;
+  for (const sim::FaultKind kind : sim::kAllFaultKinds) {
+    if (kind != sim::FaultKind::bus_hang) names.emplace_back(sim::to_string(kind));
   }
-  return std::nullopt;
+  for (const sim::FaultKind kind : kOnBoth) names.push_back(std::string(sim::to_string(kind)) + std::string(kBothSuffix));
+  return names;
+}
+
+// The fault as a user would inject it (sim::typical_fault, as driftless --fault does), with
+// longer freezes and stalls so that they outlast the detectors' windows.
+std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int target) {
+  std::string_view kind_name = name;
+  if (kind_name.ends_with(kBothSuffix)) {
+    kind_name.remove_suffix(kBothSuffix.size());
+    target = sim::kBothTargets;
+  }
+  const std::optional<sim::FaultKind> kind = sim::fault_kind_by_name(kind_name);
+  if (!kind || *kind == sim::FaultKind::bus_hang) return std::nullopt;
+  sim::Fault f = sim::typical_fault(*kind, hal::from_seconds(at_s), sim::bus_wide(*kind) ? 0 : target);
+  if (*kind == sim::FaultKind::stuck_data) f.duration = hal::from_seconds(0.5);
+  if (*kind == sim::FaultKind::servo_stall) f.duration = hal::from_seconds(30.0);
+  return f;
 }
 
 // Everything DRIFTLESS_STATUS counts that a fault can raise.
 std::uint64_t health_counts(const fw::Superloop& loop) {
-  std::uint64_t sum = loop.counters().pairing_losses + loop.counters().repeated_samples_withheld +
-                      loop.counters().sensor_restarts + loop.counters().data_ready_timeouts;
+  const fw::LoopCounters& l = loop.counters();
+  std::uint64_t sum = l.pairing_losses + l.repeated_samples_withheld + l.sensor_restarts + l.data_ready_timeouts +
+                      l.data_ready_spurious + l.servo_errors + l.pwm_restarts + loop.health().pwm_i2c_errors;
   for (int i = 0; i < 2; ++i) {
     const drv::Mpu6050Counters& c = loop.imu(i).counters();
     sum += c.bus_nacks + c.bus_errors + c.fifo_overflows + c.stuck_data + c.resets + c.fifo_flushes;
@@ -80,6 +77,11 @@ class FaultWatch final : public fw::SampleObserver {
   // The estimates against the truth each time both servos rest at an end (the truth cannot say
   // what a filter should hold while a horn moves); the last such comparison is the run's.
   void set_truth(const sim::TruthSample& t) {
+    // With both sensors out no sample reaches on_sample: HEARTBEAT's critical state is the flag.
+    if (t.t_s >= run_.fault_at_s + boot_s_ && loop_.health().critical) {
+      if (!run_.detected_after_s) run_.detected_after_s = t.t_s - boot_s_ - run_.fault_at_s;
+      run_.output_flagged = true;
+    }
     const std::optional<simboard::FilterBias> truth = truth_.at(t);
     if (!truth) return;
     const auto& g = loop_.estimator().gyro_filter();
@@ -125,6 +127,9 @@ class FaultWatch final : public fw::SampleObserver {
   std::uint64_t counts_before_ = 0;
   std::optional<double> last_t_;
   std::optional<double> clean_since_;
+
+ public:
+  double boot_s_ = 0.0;  // the simulator's clock at the stream's time 0
 };
 
 FaultRun run_one(const std::string& kind, std::uint64_t seed, const est::Calibration& calibration) {
@@ -142,6 +147,7 @@ FaultRun run_one(const std::string& kind, std::uint64_t seed, const est::Calibra
       return run;
     }
     scenario->unit.faults.push_back(*fault);
+    run.target = sim::bus_wide(fault->kind) ? 0 : fault->target;
   }
   scenario->unit.unit_seed = seed;
   fw::UnitConfig config;
@@ -155,6 +161,7 @@ FaultRun run_one(const std::string& kind, std::uint64_t seed, const est::Calibra
   if (!loop.start(run.error)) return run;
   // The fault script runs on the simulator's clock; the stream's time starts at the loop's boot.
   run.fault_at_s -= hal::to_seconds(loop.boot_time());
+  watch.boot_s_ = hal::to_seconds(loop.boot_time());
   sim.run_until(loop, hal::from_seconds(run.fault_at_s + kRunAfterFaultS) + loop.boot_time());
   return run;
 }
@@ -171,7 +178,7 @@ std::string seconds(double s) { return std::isnan(s) ? "–" : fmt::format("{:.2
 
 std::vector<std::string> fault_campaign_kinds() {
   std::vector<std::string> names{"none"};
-  for (const KindInfo& k : kKinds) names.emplace_back(k.name);
+  for (std::string& k : campaign_kinds()) names.push_back(std::move(k));
   return names;
 }
 
@@ -210,21 +217,25 @@ std::string fault_campaign_markdown(const FaultCampaignSettings& s, const std::v
       "Lab scenario, datasheet sensors, each unit calibrated from a rig run of its own (firmware defaults otherwise), "
       "{} seeds per kind; each fault at a random "
       "moment 240–480 s into the run, on sensor or servo 1 or 2 at random; the run goes on 600 s after it. "
-      "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered) or DRIFTLESS_STATUS "
-      "health counter (I2C errors, resets, FIFO overflows or flushes, freezes, pairing losses, servo watch) after the "
-      "fault. Clean: the output without those flags for 10 s, counted from when it became clean. Gap: the longest "
+      "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered), HEARTBEAT critical, or "
+      "DRIFTLESS_STATUS health counter (I2C errors of the sensors or the PCA9685, resets, FIFO overflows or flushes, "
+      "freezes, pairing losses, servo watch, servo commands not taken, PCA9685 set up again, data-ready timeouts or "
+      "spurious edges) after the fault. On: the runs whose fault hit sensor or servo 1 / 2 / both (bus-wide kinds count "
+      "as 1). Clean: the output without those flags for 10 s, counted from when it became clean. Gap: the longest "
       "time between two output samples from the fault on. Bias: the largest |estimate − truth| / σ over all 24 bias "
       "states at the end.\n\n",
       s.seeds);
-  md += "| fault | runs | detected | detected after (median / max) s | output flagged | clean after (median / max) s "
-        "| longest gap s | bias ≤ 3σ at the end | worst bias σ |\n";
-  md += "|---|---|---|---|---|---|---|---|---|\n";
+  md += "| fault | runs | on 1 / 2 / both | detected | detected after (median / max) s | output flagged | clean after "
+        "(median / max) s | longest gap s | bias ≤ 3σ at the end | worst bias σ |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& kind : s.kinds) {
     std::vector<double> detect, clean, gaps, sigmas;
     int total = 0, detected = 0, flagged = 0, within = 0;
+    std::array<int, 3> on{};
     for (const FaultRun& r : runs) {
       if (r.kind != kind || !r.error.empty()) continue;
       ++total;
+      ++on[static_cast<std::size_t>(std::clamp(r.target, 0, 2))];
       if (r.detected_after_s) {
         ++detected;
         detect.push_back(*r.detected_after_s);
@@ -236,7 +247,8 @@ std::string fault_campaign_markdown(const FaultCampaignSettings& s, const std::v
       if (r.worst_bias_sigmas <= 3.0) ++within;
     }
     const auto max_of = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
-    md += fmt::format("| {} | {} | {} | {} / {} | {} | {} / {} | {} | {} | {:.1f} |\n", kind, total, detected,
+    const std::string on_text = kind == "none" ? "–" : fmt::format("{} / {} / {}", on[0], on[1], on[2]);
+    md += fmt::format("| {} | {} | {} | {} | {} / {} | {} | {} / {} | {} | {} | {:.1f} |\n", kind, total, on_text, detected,
                       seconds(median(detect)), seconds(max_of(detect)), flagged, seconds(median(clean)),
                       seconds(max_of(clean)), seconds(max_of(gaps)), within, max_of(sigmas));
   }

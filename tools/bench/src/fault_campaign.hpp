@@ -22,7 +22,7 @@ struct FaultCampaignSettings {
 struct FaultRun {
   std::string kind;
   std::uint64_t seed = 0;
-  int target = 0;  // 0 or 1
+  int target = 0;  // 0, 1 or sim::kBothTargets (bus-wide kinds: 0)
   double fault_at_s = 0.0;
   std::optional<double> detected_after_s;  // first flag or counter after the fault
   bool output_flagged = false;             // an output flag (not only a counter) showed it

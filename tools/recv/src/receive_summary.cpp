@@ -46,6 +46,25 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
     summary_line(text, "unit starts", *counts.unit_starts);
     summary_line(text, "  after an unclean end (restarts)", counts.unit_unclean_starts.value_or(0));
   }
+  if (const auto& st = counts.unit_status) {
+    // What the unit's hardware went through, from its latest STATUS: shown once anything happened.
+    const std::uint64_t i2c = std::uint64_t{st->i2c_errors[0]} + st->i2c_errors[1];
+    const std::uint64_t resets = std::uint64_t{st->sensor_resets[0]} + st->sensor_resets[1];
+    const std::uint64_t overflows = std::uint64_t{st->fifo_overflows[0]} + st->fifo_overflows[1];
+    if (i2c + resets + overflows + st->servo_errors + st->pwm_i2c_errors + st->pwm_restarts + st->data_ready_timeouts +
+            st->data_ready_spurious >
+        0) {
+      text += "  unit health (latest DRIFTLESS_STATUS):\n";
+      summary_line(text, "  sensor I2C errors", i2c);
+      summary_line(text, "  sensor re-initialisations", resets);
+      summary_line(text, "  sensor FIFO overflows", overflows);
+      summary_line(text, "  servo commands not taken", st->servo_errors);
+      summary_line(text, "  PCA9685 I2C errors", st->pwm_i2c_errors);
+      summary_line(text, "  PCA9685 set up again", st->pwm_restarts);
+      summary_line(text, "  data-ready timeouts", st->data_ready_timeouts);
+      summary_line(text, "  spurious data-ready edges", st->data_ready_spurious);
+    }
+  }
   summary_line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
   summary_line(text, "corrected rows without flags", counts.corrected_without_flags);
   return text;

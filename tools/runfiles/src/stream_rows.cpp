@@ -45,6 +45,7 @@ void StreamRows::on_frame(const mav::Frame& frame) {
   } else if (const auto status = mav::decode<mav::msg::DriftlessStatus>(frame)) {
     latest_status_ = *status;
     counts_.unit_tx_frames_dropped = status->tx_frames_dropped;
+    counts_.unit_status = *status;
     if (status->starts > 0) {
       counts_.unit_starts = status->starts;
       counts_.unit_unclean_starts = status->unclean_starts;

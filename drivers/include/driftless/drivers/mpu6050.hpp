@@ -108,7 +108,7 @@ class Mpu6050 {
   hal::TimeNs backoff_ = 0;
   hal::TimeNs running_since_ = 0;
   hal::TimeNs next_health_check_ = 0;
-  std::size_t next_checked_ = 0;  // index into table_, or table_.size() for INT_STATUS
+  std::size_t next_checked_ = 0;  // index into table_, then WHO_AM_I, then INT_STATUS (FIFO mode)
   std::uint32_t consecutive_read_failures_ = 0;
 
   std::array<std::uint8_t, sizeof(mpu6050::FifoRecordWithTemp)> previous_record_{};

@@ -53,6 +53,11 @@ class Pca9685 {
   // RESTART if the chip asks for it, then read back. Blocks for about 0.5 ms on the clock.
   Pca9685Status init();
 
+  // Whether the chip still runs as init() left it: MODE1 awake with auto-increment, PRE_SCALE
+  // unchanged. readback_mismatch means it lost its configuration (a brown-out wakes it asleep
+  // with every output off) and needs init() again; bus_nack that it does not answer now.
+  Pca9685Status check();
+
   bool initialized() const { return initialized_; }
   std::uint8_t prescale() const { return prescale_; }
   double frequency_hz() const { return frequency_hz_; }  // from the read-back prescale

@@ -72,6 +72,8 @@ class Superloop final : public CommandTarget {
   const StreamPublisher& publisher() const { return publisher_; }
   const CommandHandler& commands() const { return commands_; }
   hal::TimeNs boot_time() const { return boot_ns_; }
+  // What DRIFTLESS_STATUS and HEARTBEAT report now.
+  UnitHealth health() const;
   bool rotation_enabled() const { return rotation_enabled_; }
 
  private:
@@ -80,12 +82,16 @@ class Superloop final : public CommandTarget {
   // Both samples, or one of them null when that sensor is not delivering.
   void process(const drv::ImuSample* first, const drv::ImuSample* second);
   void command_servos(const std::array<double, 2>& command);
-  UnitHealth health() const;
   // The MAVLink signing timestamp now, from the board's wall clock origin and its clock.
   std::uint64_t signing_time() const;
   // Running and its data moving: only then does its sample wait for a partner.
   bool delivering(std::size_t sensor) const;
   void track_jitter(hal::TimeNs edge);
+  // Whether a data-ready edge lies on the sample grid of the last edge a sample raised.
+  bool on_sample_grid(hal::TimeNs edge) const;
+  // The PCA9685 checked once a second and after a failed command; set up again when it lost its
+  // configuration (a brown-out), and the servos' pulses driven again.
+  void watch_pwm_chip();
 
   Board board_;
   UnitConfig config_;
@@ -108,6 +114,9 @@ class Superloop final : public CommandTarget {
   hal::TimeNs boot_ns_ = 0;
   hal::TimeNs next_poll_ns_ = 0;
   hal::TimeNs expected_edge_ns_ = 0;
+  hal::TimeNs last_grid_edge_ns_ = 0;
+  hal::TimeNs next_pwm_check_ns_ = 0;
+  std::uint32_t servo_errors_checked_ = 0;
   hal::TimeNs jitter_window_end_ns_ = 0;
   std::uint32_t jitter_window_max_us_ = 0;
   bool rotation_enabled_ = true;

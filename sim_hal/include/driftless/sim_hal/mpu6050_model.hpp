@@ -53,6 +53,13 @@ class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {
   void power_on_reset(hal::TimeNs t);                  // brown-out: power-on defaults, asleep
   void stick_data_until(hal::TimeNs end) { stuck_until_ = end; }
   void force_fifo_overflow(hal::TimeNs t);
+  // Another chip at this address: WHO_AM_I reads `value` until `end`.
+  void answer_who_am_i_until(std::uint8_t value, hal::TimeNs end) {
+    foreign_who_am_i_ = value;
+    foreign_until_ = end;
+  }
+  // A single-event upset: the bits of `mask` in register `reg` flip; the chip acts on the new value.
+  void flip_register_bits(std::uint8_t reg, std::uint8_t mask, hal::TimeNs t);
 
   // Inspection (tests, benchmarks).
   const RegisterBank& registers() const { return bank_; }
@@ -92,6 +99,8 @@ class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {
   Mpu6050Config config_;
   RegisterBank bank_;
   std::uint8_t pointer_ = 0;
+  std::uint8_t foreign_who_am_i_ = 0;
+  hal::TimeNs foreign_until_ = 0;
 
   // Sample clock.
   bool running_ = false;

@@ -26,6 +26,11 @@ class SimGpioLine final : public hal::EdgeInput {
 
   // Called by the driving chip model.
   void drive(bool level, hal::TimeNs t);
+  // Faults: until `end` no edge reaches the queue (a broken wire, a dead input); an edge of the
+  // selected kind that no level change made (crosstalk).
+  void suppress_edges_until(hal::TimeNs end) { suppressed_until_ = end; }
+  void inject_spurious_edge(hal::TimeNs t);
+  std::uint64_t spurious_edges() const { return spurious_; }
 
   void set_edge_select(EdgeSelect select) { select_ = select; }
   std::size_t pending_events() const { return queued_; }
@@ -34,6 +39,7 @@ class SimGpioLine final : public hal::EdgeInput {
 
  private:
   bool selected(hal::Edge edge) const;
+  void enqueue(hal::EdgeEvent event);
 
   VirtualClock& clock_;
   EdgeSelect select_;
@@ -45,6 +51,8 @@ class SimGpioLine final : public hal::EdgeInput {
   std::size_t queued_ = 0;
   std::uint64_t dropped_ = 0;
   std::uint64_t edges_ = 0;
+  std::uint64_t spurious_ = 0;
+  hal::TimeNs suppressed_until_ = 0;
 };
 
 }  // namespace driftless::sim

@@ -3,6 +3,7 @@
 // unchanged. An address with no device NACKs; two devices on one address are a start-up error.
 // Transfers take bus time (bits / SCL rate) on the virtual clock, so a driver that polls makes
 // progress in simulated time, and the adapter's limits are enforced as a real adapter would.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -47,6 +48,7 @@ struct I2cDeviceStats {
   std::uint64_t bytes_read = 0;
   std::uint64_t nacks = 0;         // address NACKs, injected or not
   std::uint64_t rejected = 0;      // refused by the adapter (shape or length unsupported)
+  std::uint64_t bus_errors = 0;    // failed because the bus was held low
 };
 
 // Sees every transfer (for traces and determinism checks); runs after the device handled it.
@@ -69,6 +71,11 @@ class SimI2cBus final : public hal::I2cBus {
   // The next transaction to `address` blocks the caller for `wall_time` of real time (the
   // virtual clock does not move): what a stuck driver does to the firmware's loop.
   void inject_hang(std::uint8_t address, hal::TimeNs wall_time);
+  // Until `end` the device at `address` does not answer (NACKs), as a chip without power does.
+  void make_absent_until(std::uint8_t address, hal::TimeNs end);
+  // Until `end` SDA is held low: every transaction fails with a bus error at its START, whatever
+  // the address (the adapter sees the bus busy; it does not wait).
+  void hold_low_until(hal::TimeNs end) { held_low_until_ = std::max(held_low_until_, end); }
 
   const I2cDeviceStats& stats(std::uint8_t address) const { return entries_[address & 0x7F].stats; }
   I2cDeviceStats totals() const;
@@ -83,6 +90,7 @@ class SimI2cBus final : public hal::I2cBus {
     std::string name;
     int nacks_pending = 0;
     hal::TimeNs hang_pending = 0;
+    hal::TimeNs absent_until = 0;
     I2cDeviceStats stats;
   };
   bool shape_supported(std::size_t tx_bytes, std::size_t rx_bytes) const;
@@ -94,6 +102,7 @@ class SimI2cBus final : public hal::I2cBus {
   VirtualClock& clock_;
   SimI2cBusConfig config_;
   std::array<Entry, 128> entries_{};
+  hal::TimeNs held_low_until_ = 0;
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
   I2cTap tap_;
 };

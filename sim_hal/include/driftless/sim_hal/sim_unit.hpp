@@ -16,6 +16,7 @@
 #include "driftless/sim_hal/fault_script.hpp"
 #include "driftless/sim_hal/mpu6050_model.hpp"
 #include "driftless/sim_hal/pca9685_model.hpp"
+#include "driftless/sim_hal/random.hpp"
 #include "driftless/sim_hal/sim_gpio_line.hpp"
 #include "driftless/sim_hal/sim_i2c_bus.hpp"
 #include "driftless/sim_hal/truth.hpp"
@@ -115,7 +116,25 @@ class SimUnit {
     SimUnit& unit_;
   };
 
+  // Edges on a data-ready line that no sample raised, at random instants (drdy_spurious).
+  class SpuriousEdges final : public ClockedDevice {
+   public:
+    SpuriousEdges(SimGpioLine& line, std::uint64_t seed, int sensor);
+    void start(hal::TimeNs t, hal::TimeNs duration, double rate_hz);
+    hal::TimeNs next_event_time() const override { return next_; }
+    void run_event(hal::TimeNs t) override;
+
+   private:
+    hal::TimeNs draw_interval();
+    SimGpioLine& line_;
+    Rng rng_;
+    hal::TimeNs next_ = kNever;
+    hal::TimeNs end_ = 0;
+    double rate_hz_ = 0.0;
+  };
+
   void apply(const Fault& fault, hal::TimeNs t);
+  void apply_to(const Fault& fault, std::size_t target, hal::TimeNs t);
   void forward_servo_pulses(hal::TimeNs t);
   void record_truth();
   static std::array<double, 2> chip_clock_errors(const SimUnitConfig& config, std::uint64_t seed);
@@ -128,6 +147,7 @@ class SimUnit {
   std::array<std::unique_ptr<Mpu6050Model>, 2> imus_;
   Pca9685Model pwm_;
   std::array<std::unique_ptr<SimGpioLine>, 2> lines_;
+  std::array<std::unique_ptr<SpuriousEdges>, 2> spurious_edges_;
   std::vector<Fault> pending_faults_;  // sorted by time, stable for equal times
   std::size_t next_fault_ = 0;
   std::size_t faults_applied_ = 0;

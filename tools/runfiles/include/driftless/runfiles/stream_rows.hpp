@@ -40,6 +40,8 @@ struct StreamRowCounts {
   std::optional<std::uint32_t> unit_tx_frames_dropped;
   std::optional<std::uint32_t> unit_starts;          // the latest STATUS's, when the unit keeps state
   std::optional<std::uint32_t> unit_unclean_starts;
+  // The latest DRIFTLESS_STATUS's hardware health counters (they only grow on the unit).
+  std::optional<mav::msg::DriftlessStatus> unit_status;
 };
 
 class StreamRows {

@@ -1,13 +1,16 @@
 #pragma once
 // Reads the keys of one TOML table into typed fields and records an issue (file, line, field) for
 // every key of the wrong type and every key it does not know. Shared by the unit configuration
-// and the calibration file, so both report problems the same way.
+// and the calibration file, and by the driftless program's [[fault]] tables, so all of them
+// report problems the same way.
 #include <fmt/format.h>
 
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <set>
 #include <string>
 #include <toml++/toml.h>
@@ -47,6 +50,8 @@ class TableReader {
     return prefix_.empty() ? name : prefix_ + "." + name;
   }
   bool has(std::string_view key) const { return table_.contains(key); }
+  // A key read by hand (or not to be judged): not reported as unknown.
+  void accept(std::string_view key) { known_.insert(std::string(key)); }
 
   void number(std::string_view key, double& out) {
     const toml::node* node = find(key);
@@ -135,6 +140,16 @@ class TableReader {
     }
   }
 
+  // An array of tables (`[[name]]`) that another reader reads: known here, checked for its shape only.
+  const toml::array* table_array(std::string_view key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return nullptr;
+    const toml::array* a = node->as_array();
+    if (a != nullptr && (a->empty() || a->is_array_of_tables())) return a;
+    issue(*node, key, "must be tables, each starting [[" + std::string(key) + "]]");
+    return nullptr;
+  }
+
   const toml::table* subtable(std::string_view key) {
     const toml::node* node = find(key);
     if (node == nullptr) return nullptr;
@@ -171,6 +186,26 @@ class TableReader {
   std::vector<ConfigIssue>& issues_;
   std::set<std::string> known_;
 };
+
+// A whole file's text, or nullopt with why it could not be read recorded.
+inline std::optional<std::string> read_file_text(const std::string& path, std::vector<ConfigIssue>& issues) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    issues.push_back({path, 0, "(file)", "cannot be read (does it exist, and may this user read it?)"});
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Loads a file with `load_text(text, path)`, or says it cannot be read in a Load's issues.
+template <typename Load, typename LoadText>
+Load load_file(const std::string& path, LoadText&& load_text) {
+  Load result;
+  const std::optional<std::string> text = read_file_text(path, result.issues);
+  return text ? load_text(*text, path) : result;
+}
 
 // The parsed document, or nullopt with the syntax error (file, line) recorded.
 inline std::optional<toml::table> parse_document(const std::string& text, const std::string& source_name,
