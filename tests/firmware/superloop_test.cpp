@@ -234,7 +234,10 @@ TEST(FirmwareSuperloop, AFailedServoCommandIsRetriedOnTheNextSample) {
   while (move < run.samples.size() && run.samples[move].input.t_s - t0 < dwell_s) ++move;
   ASSERT_GT(move, 0u);
   ASSERT_LT(move + 20, run.samples.size());
-  EXPECT_EQ(run.loop->counters().servo_errors, 3u);
+  // Each failed command also makes the loop check the PCA9685 (watch_pwm_chip), which takes one of
+  // the three NACKs: two commands refused, three I2C errors in all.
+  EXPECT_EQ(run.loop->counters().servo_errors, 2u);
+  EXPECT_EQ(run.loop->health().pwm_i2c_errors, 3u);
   const double before = run.samples[move - 1].input.command_rad[0];
   EXPECT_EQ(run.samples[move].input.command_rad[0], before) << "the first attempt was refused";
   EXPECT_NE(run.samples[move + 5].input.command_rad[0], before) << "not retried within 5 samples";

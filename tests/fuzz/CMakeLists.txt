@@ -23,7 +23,7 @@ endfunction()
 driftless_add_fuzzer(fuzz_mavlink_parser LIBS driftless::mavlink)
 driftless_add_fuzzer(fuzz_command_handler LIBS driftless::firmware_core)
 driftless_add_fuzzer(fuzz_tlog_reader LIBS driftless::recording)
-driftless_add_fuzzer(fuzz_config_toml LIBS driftless::unit_config)
+driftless_add_fuzzer(fuzz_config_toml LIBS driftless::unit_config driftless_app_faults)
 driftless_add_fuzzer(fuzz_calibration_toml LIBS driftless::unit_config)
 driftless_add_fuzzer(fuzz_replay_csv
   SOURCES ${PROJECT_SOURCE_DIR}/tools/replay/src/replay_inputs.cpp
