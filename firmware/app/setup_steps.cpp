@@ -54,8 +54,12 @@ std::optional<sim::Scenario> choose_scenario(Options& o) {
     if (!o.truth_path.empty()) throw cli::Stop{cli::kBadCommandLine, "--truth exists only for the simulated unit (--hal sim)"};
     if (o.unit_seed) throw cli::Stop{cli::kBadCommandLine, "--unit-seed exists only for the simulated unit (--hal sim)"};
     if (!o.faults.empty()) throw cli::Stop{cli::kBadCommandLine, "--fault exists only for the simulated unit (--hal sim)"};
-    if (!o.config_path.empty() && !load_fault_tables_file(o.config_path).faults.empty())
-      throw cli::Stop{cli::kBadCommandLine, o.config_path + ": [[fault]] tables exist only for the simulated unit (--hal sim)"};
+    if (!o.config_path.empty()) {
+      // Well formed or not: a hardware unit's configuration has no business with them.
+      const FaultTableLoad tables = load_fault_tables_file(o.config_path);
+      if (!tables.faults.empty() || !tables.issues.empty())
+        throw cli::Stop{cli::kBadCommandLine, o.config_path + ": [[fault]] tables exist only for the simulated unit (--hal sim)"};
+    }
     return std::nullopt;
   }
   const auto preset = sim::preset_by_name(o.preset);

@@ -69,6 +69,10 @@ TEST(ToolsFaultOption, FaultTablesInTheConfigurationAreInjectedAndTheirMistakesR
   EXPECT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --uncalibrated --duration 6 --quiet --config " + quoted(config), dir), 2);
   EXPECT_NE(read_text(dir / "stderr.txt").find("unit.toml:4: fault[1].count: drdy_spurious takes no count"), std::string::npos)
       << read_text(dir / "stderr.txt");
+  // On hardware a configuration with fault tables, well formed or not, is refused before any chip is opened.
+  EXPECT_EQ(run_tool(DRIFTLESS_FIRMWARE_EXE " --hal linux --uncalibrated --config " + quoted(config), dir), 2);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("[[fault]] tables exist only for the simulated unit"), std::string::npos)
+      << read_text(dir / "stderr.txt");
 }
 
 }  // namespace
