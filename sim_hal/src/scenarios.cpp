@@ -46,18 +46,17 @@ Fault typical_fault(FaultKind kind, hal::TimeNs at, int target) {
   f.kind = kind;
   f.at = at;
   f.target = target;
-  const auto seconds = [](double s) { return hal::from_seconds(s); };
   switch (kind) {
     case FaultKind::i2c_nack: f.count = 10; break;
-    case FaultKind::stuck_data: f.duration = seconds(0.1); break;
-    case FaultKind::servo_stall: f.duration = seconds(10.0); break;
+    case FaultKind::stuck_data: f.duration = hal::from_seconds(0.1); break;
+    case FaultKind::servo_stall: f.duration = hal::from_seconds(10.0); break;
     case FaultKind::servo_stop_short: f.magnitude = 10.0 * kDegToRad; break;
-    case FaultKind::bus_hang: f.duration = seconds(10.0); break;
-    case FaultKind::bus_low: f.duration = seconds(0.5); break;
-    case FaultKind::wrong_whoami: f.duration = seconds(1.0); break;
-    case FaultKind::pwm_gone: f.duration = seconds(2.0); break;
-    case FaultKind::drdy_missing: f.duration = seconds(1.0); break;
-    case FaultKind::drdy_spurious: f.duration = seconds(1.0); break;
+    case FaultKind::bus_hang: f.duration = hal::from_seconds(10.0); break;
+    case FaultKind::bus_low: f.duration = hal::from_seconds(0.5); break;
+    case FaultKind::wrong_whoami: f.duration = hal::from_seconds(1.0); break;
+    case FaultKind::pwm_gone: f.duration = hal::from_seconds(2.0); break;
+    case FaultKind::drdy_missing: f.duration = hal::from_seconds(1.0); break;
+    case FaultKind::drdy_spurious: f.duration = hal::from_seconds(1.0); break;
     default: break;  // the rest need nothing more, or keep Fault's defaults
   }
   return f;

@@ -73,6 +73,7 @@ class FaultWatch final : public fw::SampleObserver {
  public:
   FaultWatch(FaultRun& run, const fw::Superloop& loop, const simboard::FilterBiasTruth& truth)
       : run_(run), loop_(loop), truth_(truth) {}
+  void set_boot_time(hal::TimeNs boot) { boot_s_ = hal::to_seconds(boot); }
 
   // The estimates against the truth each time both servos rest at an end (the truth cannot say
   // what a filter should hold while a horn moves); the last such comparison is the run's.
@@ -127,8 +128,6 @@ class FaultWatch final : public fw::SampleObserver {
   std::uint64_t counts_before_ = 0;
   std::optional<double> last_t_;
   std::optional<double> clean_since_;
-
- public:
   double boot_s_ = 0.0;  // the simulator's clock at the stream's time 0
 };
 
@@ -161,7 +160,7 @@ FaultRun run_one(const std::string& kind, std::uint64_t seed, const est::Calibra
   if (!loop.start(run.error)) return run;
   // The fault script runs on the simulator's clock; the stream's time starts at the loop's boot.
   run.fault_at_s -= hal::to_seconds(loop.boot_time());
-  watch.boot_s_ = hal::to_seconds(loop.boot_time());
+  watch.set_boot_time(loop.boot_time());
   sim.run_until(loop, hal::from_seconds(run.fault_at_s + kRunAfterFaultS) + loop.boot_time());
   return run;
 }
