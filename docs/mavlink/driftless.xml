@@ -177,6 +177,7 @@
       <field type="uint32_t" name="pwm_restarts">Times the PCA9685 was found to have lost its configuration (a brown-out) and was set up again.</field>
       <field type="uint32_t" name="data_ready_timeouts">Times no data-ready edge came within three sample periods (a dead INT line); the unit then reads on its own.</field>
       <field type="uint32_t" name="data_ready_spurious">Data-ready edges off the sample grid, which no sample raised (crosstalk, a loose wire); ignored.</field>
+      <field type="uint32_t" name="clock_steps">Times the unit's clock jumped ahead or went back against its sensors' sampling; the stream's time was re-based so that it runs on evenly.</field>
     </message>
   </messages>
 </mavlink>

@@ -30,6 +30,7 @@ bool takes(sim::FaultKind kind, std::string_view key) {
   if (key == "who_am_i") return kind == K::wrong_whoami;
   if (key == "register" || key == "xor_mask") return kind == K::register_corrupt;
   if (key == "rate_hz") return kind == K::drdy_spurious;
+  if (key == "step_s") return kind == K::clock_jump;
   return true;  // kind, at_s, target, and keys no kind takes (the reader calls those unknown)
 }
 
@@ -106,6 +107,7 @@ void read_one(const toml::table& entry, const std::string& prefix, const std::st
       r.number("rate_hz", f.rate_hz);
       if (!(f.rate_hz > 0.0 && f.rate_hz <= 1e5)) add(entry.get("rate_hz"), "rate_hz", "must be above 0 and at most 100000");
     }
+    if (r.has("step_s")) r.number("step_s", f.step_s);
     if (issues.size() != issues_before) return;
     try {
       sim::validate(f);

@@ -56,9 +56,10 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
     freezes += k.stuck_data;
   }
   out += fmt::format("  samples: {} dual samples; {} unpaired and {} queue-overflow drops; {} FIFO overflows, {} I2C errors, "
-                     "{} sensor re-initialisations, {} data freezes ({} repeated samples withheld), pairing lost {} times\n",
+                     "{} sensor re-initialisations, {} data freezes ({} repeated samples withheld), pairing lost {} times, "
+                     "clock stepped {} times\n",
                      c.pairs, loop.pairer().unpaired_drops(), loop.pairer().overflow_drops(), overflows, i2c, resets, freezes,
-                     c.repeated_samples_withheld, c.pairing_losses);
+                     c.repeated_samples_withheld, c.pairing_losses, c.clock_steps);
   out += fmt::format("  frames: {} encoded, {} recorded, {} dropped by a full link, {} link stalls; {} loop overruns, "
                      "{} data-ready timeouts, {} spurious data-ready edges, {} servo command errors, PCA9685 set up again "
                      "{} times\n",

@@ -187,6 +187,7 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.pwm_restarts = counters.pwm_restarts;
     m.data_ready_timeouts = counters.data_ready_timeouts;
     m.data_ready_spurious = counters.data_ready_spurious;
+    m.clock_steps = counters.clock_steps;
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

@@ -43,6 +43,7 @@ Superloop::Superloop(const Board& board, const UnitConfig& config)
       commands_(config.link.system_id, config.link.component_id) {
   for (int i = 0; i < 2; ++i) {
     imu_[static_cast<std::size_t>(i)] = std::make_unique<drv::Mpu6050>(*board_.i2c, *board_.clock, mpu6050_settings(config_, i));
+    sample_clock_[static_cast<std::size_t>(i)].detect_forward_steps(config_.imu.read_mode == ImuReadMode::fifo);
   }
   const std::uint64_t now = signing_time();
   if (config_.link.signing_key) {
@@ -232,6 +233,7 @@ void Superloop::read_sensors() {
       // Stamped even when withheld: the chip did take a sample in that period, so the even
       // spacing runs on through a freeze instead of falling a period behind per repeat.
       sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
+      if (const hal::TimeNs step = sample_clock_[i].clock_step(); step != 0) rebase_after_clock_step(step);
       // A frozen chip's repeat is no measurement: it must not reach the estimator as fresh.
       if (sample.repeats_previous) {
         ++counters_.repeated_samples_withheld;
@@ -247,6 +249,21 @@ void Superloop::read_sensors() {
     }
     last_state_[i] = state;
   }
+}
+
+// The board's clock stepped by `step` while the chips sampled on: the stream's time (since boot)
+// must neither run back nor leap, so boot moves with the clock. Both sensors' queued samples are
+// stamped on the old base and cannot pair with new ones: both start again from their bounds.
+void Superloop::rebase_after_clock_step(hal::TimeNs step) {
+  boot_ns_ += step;
+  next_poll_ns_ += step;
+  jitter_window_end_ns_ += step;
+  expected_edge_ns_ = 0;
+  last_grid_edge_ns_ = 0;
+  ++counters_.clock_steps;
+  pairer_.clear(0);
+  pairer_.clear(1);
+  for (SampleClock& c : sample_clock_) c.reset();
 }
 
 // A command the servo did not take is tried again on the next sample, not at the next change of

@@ -22,6 +22,7 @@ std::string_view to_string(FaultKind kind) {
     case FaultKind::pwm_gone: return "pwm_gone";
     case FaultKind::drdy_missing: return "drdy_missing";
     case FaultKind::drdy_spurious: return "drdy_spurious";
+    case FaultKind::clock_jump: return "clock_jump";
   }
   return "unknown";
 }
@@ -47,7 +48,9 @@ bool lasts(FaultKind kind) {
   }
 }
 
-bool bus_wide(FaultKind kind) { return kind == FaultKind::bus_low || kind == FaultKind::pwm_gone; }
+bool bus_wide(FaultKind kind) {
+  return kind == FaultKind::bus_low || kind == FaultKind::pwm_gone || kind == FaultKind::clock_jump;
+}
 
 void validate(const Fault& fault) {
   const std::string what = "fault " + std::string(to_string(fault.kind)) + ": ";
@@ -62,6 +65,7 @@ void validate(const Fault& fault) {
   if (!std::isfinite(fault.magnitude) || !fault.gyro_step_radps.allFinite() || !fault.accel_step_mps2.allFinite()) {
     throw std::invalid_argument(what + "non-finite magnitude or step");
   }
+  if (!(std::abs(fault.step_s) <= 1e6)) throw std::invalid_argument(what + "clock step must be finite and at most 1e6 s");
   if (!(fault.rate_hz > 0.0 && fault.rate_hz <= 1e5)) throw std::invalid_argument(what + "rate must be above 0 and at most 100 kHz");
   // The MPU-6050's register map ends at WHO_AM_I (0x75).
   if (fault.register_address > 0x75) throw std::invalid_argument(what + "register outside the MPU-6050's map (0x00..0x75)");

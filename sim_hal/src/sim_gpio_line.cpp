@@ -26,6 +26,7 @@ void SimGpioLine::inject_spurious_edge(hal::TimeNs t) {
 }
 
 void SimGpioLine::enqueue(hal::EdgeEvent event) {
+  if (stamp_clock_ != nullptr) event.timestamp = stamp_clock_->at(event.timestamp);
   if (queued_ >= kEventQueueDepth) {
     ++dropped_;
     return;

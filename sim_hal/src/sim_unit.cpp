@@ -84,6 +84,7 @@ SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
     if (config.common_sample_clock) chip.sample_grid_from_zero = true;
     imus_[i] = std::make_unique<Mpu6050Model>(*world_, chip);
     lines_[i] = std::make_unique<SimGpioLine>(clock_, config.data_ready_edges[i]);
+    lines_[i]->stamp_with(&firmware_clock_);
     imus_[i]->connect_interrupt(lines_[i].get());
     spurious_edges_[i] = std::make_unique<SpuriousEdges>(*lines_[i], seed, static_cast<int>(i));
     clock_.add_device(*spurious_edges_[i]);
@@ -155,6 +156,7 @@ void SimUnit::SpuriousEdges::run_event(hal::TimeNs t) {
 void SimUnit::apply(const Fault& fault, hal::TimeNs t) {
   switch (fault.kind) {
     case FaultKind::bus_low: bus_.hold_low_until(t + fault.duration); break;
+    case FaultKind::clock_jump: firmware_clock_.step(hal::from_seconds(fault.step_s)); break;
     case FaultKind::pwm_gone:
       pwm_.power_on_reset();  // outputs off the moment power goes
       forward_servo_pulses(t);
@@ -193,7 +195,8 @@ void SimUnit::apply_to(const Fault& fault, std::size_t target, hal::TimeNs t) {
       break;
     }
     case FaultKind::bus_low:
-    case FaultKind::pwm_gone: break;  // bus-wide: apply() handles them
+    case FaultKind::pwm_gone:
+    case FaultKind::clock_jump: break;  // unit-wide: apply() handles them
   }
 }
 

@@ -135,6 +135,7 @@ void World::apply_fault(const Fault& fault) {
     case FaultKind::pwm_gone:
     case FaultKind::drdy_missing:
     case FaultKind::drdy_spurious:
+    case FaultKind::clock_jump:
       break;  // the chip models' faults, not the physics'
   }
 }

@@ -72,9 +72,15 @@ rate_hz = 50
 kind = "wrong_whoami"
 at_s = 15
 who_am_i = 0x98
+
+[[fault]]
+kind = "clock_jump"
+at_s = 16
+step_s = -0.5
 )", "unit.toml");
   ASSERT_TRUE(load.issues.empty()) << issues_of(load);
-  ASSERT_EQ(load.faults.size(), 6U);
+  ASSERT_EQ(load.faults.size(), 7U);
+  EXPECT_EQ(load.faults[6].step_s, -0.5);
   const sim::Fault& step = load.faults[0];
   EXPECT_EQ(step.target, 1);
   EXPECT_NEAR(step.gyro_step_radps.x(), 180.0 / 3600.0 * kDeg, 1e-15);

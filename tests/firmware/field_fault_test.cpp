@@ -18,6 +18,7 @@ struct Outcome {
   fw::UnitHealth end_health;
   bool critical_during = false;   // HEARTBEAT critical at some sample after the fault
   double longest_gap_s = 0.0;     // between output samples, from the fault on
+  double shortest_gap_s = 1e9;    // likewise: negative when the stream's time ran back
   std::size_t samples_after = 0;
   bool delivering_at_end = false;
 };
@@ -44,6 +45,7 @@ Outcome run_with(const std::vector<sim::Fault>& faults, double seconds = 40.0) {
     }
     ++o.samples_after;
     o.longest_gap_s = std::max(o.longest_gap_s, t - last);
+    o.shortest_gap_s = std::min(o.shortest_gap_s, t - last);
     last = t;
   }
   o.loop = run.loop->counters();
@@ -126,6 +128,22 @@ TEST(FirmwareFieldFaults, BothSensorsFrozenStopTheSamplesFlaggedCriticalAndTheSt
   EXPECT_GT(o.longest_gap_s, 0.5);   // nothing to output while both are frozen...
   EXPECT_LT(o.longest_gap_s, 5.0);   // ...and back well within one dwell
   EXPECT_GT(o.samples_after, 3000U);
+}
+
+// The board's clock steps a second ahead or back while the chips sample on: the stream's time
+// runs on evenly through it (it used to run back a second, or to space samples 0.2 % too long
+// for minutes), and the step is counted.
+TEST(FirmwareFieldFaults, AClockStepIsCountedAndTheStreamsTimeRunsOnEvenly) {
+  for (const double step_s : {1.0, -1.0}) {
+    sim::Fault f = typical(sim::FaultKind::clock_jump);
+    f.step_s = step_s;
+    const Outcome o = run_with({f});
+    EXPECT_EQ(o.loop.clock_steps, 1U) << step_s;
+    EXPECT_GT(o.shortest_gap_s, 0.0) << step_s;
+    EXPECT_LT(o.longest_gap_s, 0.011) << step_s;
+    EXPECT_TRUE(o.delivering_at_end) << step_s;
+  }
+  EXPECT_EQ(run_with({}).loop.clock_steps, 0U);
 }
 
 }  // namespace

@@ -57,5 +57,40 @@ TEST(FirmwareSampleClock, WithoutGapsTheLowerBoundNeverDecides) {
   }
 }
 
+// A clock that steps moves the bound by the step: back, a sample would be read before it was
+// taken; ahead (FIFO reads, where a stall keeps its samples), seconds past an estimate that only
+// creeps. Either is reported once with its size and the estimate starts again from the bound.
+TEST(FirmwareSampleClock, AClockStepIsReportedOnceAndTheEstimateFollowsTheBound) {
+  for (const hal::TimeNs jump : {hal::TimeNs{-1'000'000'000}, hal::TimeNs{1'000'000'000}}) {
+    fw::SampleClock clock(kPeriod);
+    hal::TimeNs t = 10'000'000'000;
+    for (int k = 0; k < 100; ++k) {
+      t += kPeriod;
+      (void)clock.stamp(t + 200'000);
+      EXPECT_EQ(clock.clock_step(), 0);
+    }
+    t += kPeriod;
+    const hal::TimeNs stamp = clock.stamp(t + jump + 200'000);
+    EXPECT_NEAR(static_cast<double>(clock.clock_step()), static_cast<double>(jump), 2.0 * kPeriod);
+    EXPECT_EQ(stamp, t + jump + 200'000);
+    t += kPeriod;
+    (void)clock.stamp(t + jump + 200'000);
+    EXPECT_EQ(clock.clock_step(), 0) << "reported once";
+  }
+  // 0.3 s ahead may be a chip that produced nothing for a while: crept up on, not a step.
+  fw::SampleClock fifo(kPeriod);
+  for (int k = 1; k <= 100; ++k) (void)fifo.stamp(k * kPeriod);
+  (void)fifo.stamp(101 * kPeriod + 300'000'000);
+  EXPECT_EQ(fifo.clock_step(), 0);
+  // Burst reads: a bound far ahead may be samples lost in a stall, not a step.
+  fw::SampleClock burst(kPeriod);
+  burst.detect_forward_steps(false);
+  for (int k = 1; k <= 100; ++k) (void)burst.stamp(k * kPeriod);
+  (void)burst.stamp(101 * kPeriod + 1'000'000'000);
+  EXPECT_EQ(burst.clock_step(), 0);
+  (void)burst.stamp(kPeriod);  // but never back
+  EXPECT_NE(burst.clock_step(), 0);
+}
+
 }  // namespace
 }  // namespace driftless::test

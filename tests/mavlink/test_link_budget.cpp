@@ -31,14 +31,14 @@ TEST(MavlinkLinkBudget, FullSetAt200HzFits921600Baud) {
                                        {&msg::DriftlessBias::info, 10.0},
                                        {&msg::DriftlessStatus::info, 1.0},
                                        {&msg::Heartbeat::info, 1.0}}};
-  // 18400 + 15000 + 1160 + 142 + 21 bytes/s
+  // 18400 + 15000 + 1160 + 146 + 21 bytes/s
   const LinkBudget fast = evaluate_link(streams, 921600);
-  EXPECT_DOUBLE_EQ(fast.load_bytes_per_s, 34723.0);
+  EXPECT_DOUBLE_EQ(fast.load_bytes_per_s, 34727.0);
   EXPECT_TRUE(fast.fits);
   const LinkBudget slow = evaluate_link(streams, 230400);
   EXPECT_FALSE(slow.fits);
-  // With the others kept, HIGHRES_IMU could still have (23040*0.9 - 19723) / 75 Hz.
-  EXPECT_NEAR(max_rate_hz(streams, 1, 230400), (23040.0 * 0.9 - 19723.0) / 75.0, 1e-9);
+  // With the others kept, HIGHRES_IMU could still have (23040*0.9 - 19727) / 75 Hz.
+  EXPECT_NEAR(max_rate_hz(streams, 1, 230400), (23040.0 * 0.9 - 19727.0) / 75.0, 1e-9);
   EXPECT_DOUBLE_EQ(max_rate_hz(streams, 0, 115200), 0.0);  // the others alone exceed 115200
 }
 

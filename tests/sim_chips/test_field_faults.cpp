@@ -154,5 +154,23 @@ TEST(SimChipsFieldFaults, FaultsThatCannotBeAppliedAreRefused) {
   EXPECT_FALSE(fault_kind_by_name("brown_out").has_value());
 }
 
+TEST(SimChipsFieldFaults, AClockJumpStepsTheFirmwaresClockAndItsEdgeStampsButNotTheChips) {
+  Fault f = typical_fault(FaultKind::clock_jump, 300 * kMs, 0);
+  f.step_s = -0.25;
+  SimUnit unit(with_fault(f), 3);
+  configure_imu(unit.i2c(), 0x68);
+  (void)edges_until(unit, 0, 290 * kMs);
+  EXPECT_EQ(unit.clock().now(), unit.virtual_clock().now());
+  unit.virtual_clock().advance_to(310 * kMs);
+  EXPECT_EQ(unit.clock().now(), unit.virtual_clock().now() - 250 * kMs);
+  hal::EdgeEvent event{};
+  while (unit.line(0).pending_events() > 0) (void)unit.data_ready(0).wait_edge(0, event);  // edges from before
+  ASSERT_EQ(unit.data_ready(0).wait_edge(50 * kMs, event), hal::EdgeWait::edge);
+  EXPECT_LE(event.timestamp, unit.clock().now());  // stamped on the firmware's clock
+  EXPECT_GT(event.timestamp, unit.clock().now() - 10 * kMs);
+  unit.clock().sleep_until(unit.clock().now() + 100 * kMs);  // sleeping on it moves the unit on as much
+  EXPECT_EQ(unit.virtual_clock().now(), unit.clock().now() + 250 * kMs);
+}
+
 }  // namespace
 }  // namespace driftless::sim

@@ -29,6 +29,7 @@ constexpr std::uint16_t kAbnormalFlags = est::output_flags::degraded | est::outp
 // and ends the program by design (docs/reliability.md, Watchdog), and the sensor kinds on both
 // sensors at once ("_both").
 constexpr std::string_view kBothSuffix = "_both";
+constexpr std::string_view kClockBack = "clock_jump_back";  // the clock set a second back
 constexpr std::array<sim::FaultKind, 2> kOnBoth{sim::FaultKind::sensor_reset, sim::FaultKind::stuck_data};
 
 std::vector<std::string> campaign_kinds() {
@@ -37,6 +38,7 @@ std::vector<std::string> campaign_kinds() {
     if (kind != sim::FaultKind::bus_hang) names.emplace_back(sim::to_string(kind));
   }
   for (const sim::FaultKind kind : kOnBoth) names.push_back(std::string(sim::to_string(kind)) + std::string(kBothSuffix));
+  names.emplace_back(kClockBack);
   return names;
 }
 
@@ -44,6 +46,8 @@ std::vector<std::string> campaign_kinds() {
 // longer freezes and stalls so that they outlast the detectors' windows.
 std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int target) {
   std::string_view kind_name = name;
+  const bool back = kind_name == kClockBack;
+  if (back) kind_name = "clock_jump";
   if (kind_name.ends_with(kBothSuffix)) {
     kind_name.remove_suffix(kBothSuffix.size());
     target = sim::kBothTargets;
@@ -53,6 +57,7 @@ std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int t
   sim::Fault f = sim::typical_fault(*kind, hal::from_seconds(at_s), sim::bus_wide(*kind) ? 0 : target);
   if (*kind == sim::FaultKind::stuck_data) f.duration = hal::from_seconds(0.5);
   if (*kind == sim::FaultKind::servo_stall) f.duration = hal::from_seconds(30.0);
+  if (back) f.step_s = -1.0;
   return f;
 }
 
@@ -60,7 +65,7 @@ std::optional<sim::Fault> make_fault(const std::string& name, double at_s, int t
 std::uint64_t health_counts(const fw::Superloop& loop) {
   const fw::LoopCounters& l = loop.counters();
   std::uint64_t sum = l.pairing_losses + l.repeated_samples_withheld + l.sensor_restarts + l.data_ready_timeouts +
-                      l.data_ready_spurious + l.servo_errors + l.pwm_restarts + loop.health().pwm_i2c_errors;
+                      l.data_ready_spurious + l.servo_errors + l.pwm_restarts + l.clock_steps + loop.health().pwm_i2c_errors;
   for (int i = 0; i < 2; ++i) {
     const drv::Mpu6050Counters& c = loop.imu(i).counters();
     sum += c.bus_nacks + c.bus_errors + c.fifo_overflows + c.stuck_data + c.resets + c.fifo_flushes;
@@ -219,7 +224,7 @@ std::string fault_campaign_markdown(const FaultCampaignSettings& s, const std::v
       "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered), HEARTBEAT critical, or "
       "DRIFTLESS_STATUS health counter (I2C errors of the sensors or the PCA9685, resets, FIFO overflows or flushes, "
       "freezes, pairing losses, servo watch, servo commands not taken, PCA9685 set up again, data-ready timeouts or "
-      "spurious edges) after the fault. On: the runs whose fault hit sensor or servo 1 / 2 / both (bus-wide kinds count "
+      "spurious edges, clock steps) after the fault. On: the runs whose fault hit sensor or servo 1 / 2 / both (bus-wide kinds count "
       "as 1). Clean: the output without those flags for 10 s, counted from when it became clean. Gap: the longest "
       "time between two output samples from the fault on. Bias: the largest |estimate − truth| / σ over all 24 bias "
       "states at the end.\n\n",

@@ -52,7 +52,7 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
     const std::uint64_t resets = std::uint64_t{st->sensor_resets[0]} + st->sensor_resets[1];
     const std::uint64_t overflows = std::uint64_t{st->fifo_overflows[0]} + st->fifo_overflows[1];
     if (i2c + resets + overflows + st->servo_errors + st->pwm_i2c_errors + st->pwm_restarts + st->data_ready_timeouts +
-            st->data_ready_spurious >
+            st->data_ready_spurious + st->clock_steps >
         0) {
       text += "  unit health (latest DRIFTLESS_STATUS):\n";
       summary_line(text, "  sensor I2C errors", i2c);
@@ -63,6 +63,7 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
       summary_line(text, "  PCA9685 set up again", st->pwm_restarts);
       summary_line(text, "  data-ready timeouts", st->data_ready_timeouts);
       summary_line(text, "  spurious data-ready edges", st->data_ready_spurious);
+      summary_line(text, "  clock steps (time re-based)", st->clock_steps);
     }
   }
   summary_line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);

@@ -18,6 +18,7 @@ struct LoopCounters {
   std::uint32_t sensor_restarts = 0;      // a driver left the running state
   std::uint32_t repeated_samples_withheld = 0;  // bit-identical to the chip's previous: frozen data
   std::uint32_t pairing_losses = 0;       // SamplePairer::pairing_lost() became true
+  std::uint32_t clock_steps = 0;          // the board's clock jumped or went back (SampleClock)
 };
 
 }  // namespace driftless::fw

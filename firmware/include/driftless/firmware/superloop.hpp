@@ -92,6 +92,7 @@ class Superloop final : public CommandTarget {
   // The PCA9685 checked once a second and after a failed command; set up again when it lost its
   // configuration (a brown-out), and the servos' pulses driven again.
   void watch_pwm_chip();
+  void rebase_after_clock_step(hal::TimeNs step);
 
   Board board_;
   UnitConfig config_;

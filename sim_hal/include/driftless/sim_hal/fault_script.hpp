@@ -31,6 +31,8 @@ enum class FaultKind {
   drdy_missing,      // the sensor's data-ready line delivers no edge for `duration`
   drdy_spurious,     // edges on the sensor's data-ready line that no sample raised, at `rate_hz`
                      // on average for `duration` (crosstalk, a loose wire)
+  clock_jump,        // the firmware's clock steps by `step_s` (negative: back, as a timer that
+                     // slipped or was set back); the chips keep their time
 };
 
 // Fault::target for the sensor and servo kinds: both of them at once.
@@ -49,6 +51,7 @@ struct Fault {
   std::uint8_t register_address = 0x1B;  // register_corrupt: GYRO_CONFIG ...
   std::uint8_t xor_mask = 0x18;          // ... with both FS_SEL bits flipped: ±250 becomes ±2000 °/s
   double rate_hz = 500.0;                // drdy_spurious
+  double step_s = 1.0;                   // clock_jump
 };
 
 using FaultScript = std::vector<Fault>;
@@ -57,7 +60,7 @@ inline constexpr std::array kAllFaultKinds{
     FaultKind::i2c_nack,     FaultKind::sensor_reset,     FaultKind::stuck_data, FaultKind::fifo_overflow,
     FaultKind::servo_stall,  FaultKind::servo_stop_short, FaultKind::bias_step,  FaultKind::bus_hang,
     FaultKind::bus_low,      FaultKind::wrong_whoami,     FaultKind::register_corrupt, FaultKind::pwm_gone,
-    FaultKind::drdy_missing, FaultKind::drdy_spurious};
+    FaultKind::drdy_missing, FaultKind::drdy_spurious, FaultKind::clock_jump};
 
 std::string_view to_string(FaultKind kind);
 std::optional<FaultKind> fault_kind_by_name(std::string_view name);

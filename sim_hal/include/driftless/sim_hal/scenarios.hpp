@@ -28,7 +28,7 @@ Fault shock_fault(hal::TimeNs at, int sensor);
 // has: 10 NACKs; stuck data 0.1 s; a servo stalled 10 s or stopping 10° short; the shock's bias
 // step; a bus hung 10 s or held low 0.5 s; another chip's WHO_AM_I (0x70) for 1 s; GYRO_CONFIG's
 // FS_SEL bits flipped; the PCA9685 without power 2 s; no data-ready edge for 1 s, or spurious
-// ones at 500 Hz for 1 s.
+// ones at 500 Hz for 1 s; the firmware's clock a second ahead.
 Fault typical_fault(FaultKind kind, hal::TimeNs at, int target);
 
 std::span<const std::string_view> preset_names();

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "driftless/hal/gpio.hpp"
+#include "driftless/sim_hal/firmware_clock.hpp"
 #include "driftless/sim_hal/virtual_clock.hpp"
 
 namespace driftless::sim {
@@ -33,6 +34,8 @@ class SimGpioLine final : public hal::EdgeInput {
   std::uint64_t spurious_edges() const { return spurious_; }
 
   void set_edge_select(EdgeSelect select) { select_ = select; }
+  // Edges stamped on this clock instead of the virtual one (the firmware's, when it can jump).
+  void stamp_with(const FirmwareClock* clock) { stamp_clock_ = clock; }
   std::size_t pending_events() const { return queued_; }
   std::uint64_t dropped_events() const { return dropped_; }
   std::uint64_t edges_seen() const { return edges_; }
@@ -42,6 +45,7 @@ class SimGpioLine final : public hal::EdgeInput {
   void enqueue(hal::EdgeEvent event);
 
   VirtualClock& clock_;
+  const FirmwareClock* stamp_clock_ = nullptr;
   EdgeSelect select_;
   bool level_ = false;
   // A fixed ring, as the kernel's buffer is: the loop polls this line forever and must not

@@ -14,6 +14,7 @@
 
 #include "driftless/sim_hal/calibration_truth.hpp"
 #include "driftless/sim_hal/fault_script.hpp"
+#include "driftless/sim_hal/firmware_clock.hpp"
 #include "driftless/sim_hal/mpu6050_model.hpp"
 #include "driftless/sim_hal/pca9685_model.hpp"
 #include "driftless/sim_hal/random.hpp"
@@ -81,7 +82,7 @@ class SimUnit {
 
   // What firmware and drivers get.
   hal::I2cBus& i2c() { return bus_; }
-  hal::MonotonicClock& clock() { return clock_; }
+  hal::MonotonicClock& clock() { return firmware_clock_; }
   hal::EdgeInput& data_ready(int sensor) { return line(sensor); }
 
   // Tests, benchmarks and the truth writer.
@@ -141,6 +142,7 @@ class SimUnit {
 
   SimUnitConfig config_;
   VirtualClock clock_;
+  FirmwareClock firmware_clock_{clock_};
   std::unique_ptr<World> world_;
   SimI2cBus bus_;
   FaultRunner fault_runner_;
