@@ -83,6 +83,9 @@ class FaultWatch final : public fw::SampleObserver {
   // The estimates against the truth each time both servos rest at an end (the truth cannot say
   // what a filter should hold while a horn moves); the last such comparison is the run's.
   void set_truth(const sim::TruthSample& t) {
+    // The counters as they stood before the fault, on the simulator's clock: a sample stamped
+    // before the fault can be processed after it, with the fault's counts already in.
+    if (t.t_s < run_.fault_at_s + boot_s_) counts_before_ = health_counts(loop_);
     // With both sensors out no sample reaches on_sample: HEARTBEAT's critical state is the flag.
     if (t.t_s >= run_.fault_at_s + boot_s_ && loop_.health().critical) {
       if (!run_.detected_after_s) run_.detected_after_s = t.t_s - boot_s_ - run_.fault_at_s;
@@ -106,7 +109,6 @@ class FaultWatch final : public fw::SampleObserver {
     const std::uint64_t counts = health_counts(loop_);
     const bool abnormal = (out.flags & kAbnormalFlags) != 0;
     if (t < run_.fault_at_s) {
-      counts_before_ = counts;
       last_t_ = t;
       return;
     }
