@@ -21,7 +21,7 @@ add_subdirectory(cli)
 
 # The superloop and everything it composes, written only against hal/ interfaces.
 add_library(driftless_firmware_core STATIC
-  src/command_handler.cpp src/device_settings.cpp src/link_report.cpp src/sample_pairer.cpp src/stream_publisher.cpp
+  src/command_handler.cpp src/data_ready_edges.cpp src/device_settings.cpp src/link_report.cpp src/sample_pairer.cpp src/stream_publisher.cpp
   src/superloop.cpp src/tx_queue.cpp)
 add_library(driftless::firmware_core ALIAS driftless_firmware_core)
 target_include_directories(driftless_firmware_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -131,6 +131,8 @@
       <field type="float" name="temp2" units="degC">Die temperature of sensor 2.</field>
       <field type="uint16_t" name="flags" enum="DRIFTLESS_SAMPLE_FLAGS" display="bitmask">Which of the data are fresh and valid.</field>
       <field type="uint16_t" name="output_flags" enum="DRIFTLESS_OUTPUT_FLAGS" display="bitmask">The estimator's flags for this sample (replay recomputes them; a receiver uses them for corrected.csv).</field>
+      <extensions/>
+      <field type="int16_t" name="sensor2_offset" units="us">Sensor 2's sampling instant minus sensor 1's (time_usec is sensor 1's), from the chips' data-ready edges: the two chips run on their own clocks. The estimator brings both to one instant before differencing them. 0 when not known or when a sensor delivered nothing.</field>
     </message>
     <message id="4475905" name="DRIFTLESS_BIAS">
       <description>Current bias estimate of both IMUs and its one-sigma uncertainty, each in its own sensor frame S_i.</description>

@@ -85,6 +85,7 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
   if (const Mpu6050Fault f = read(Register::FIFO_COUNTH, count_bytes); f != Mpu6050Fault::none) {
     return read_failed(f, now);
   }
+  const hal::TimeNs count_latched_by = clock_.now();
   const auto count = static_cast<std::size_t>((count_bytes[0] << 8) | count_bytes[1]);
   const std::size_t record = record_bytes();
   // A full FIFO has already dropped its oldest bytes, and not necessarily on a record boundary.
@@ -112,10 +113,14 @@ Mpu6050::PollResult Mpu6050::read_fifo(std::span<ImuSample> out, hal::TimeNs now
   const std::size_t gyro_offset = with_temp ? kGyroOffsetWithTemp : kGyroOffsetNoTemp;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* r = fifo_bytes_.data() + i * record;
-    // The newest record in the FIFO was sampled within one period of now; older ones at whole
-    // periods before it.
-    const auto age = static_cast<hal::TimeNs>(available - 1 - i) * scales_.sample_period;
-    out[i] = decode(r + kAccelOffset, with_temp ? r + kTempOffset : nullptr, r + gyro_offset, now - age);
+    // The newest record the count held was sampled before the count was latched, within one period
+    // of it; older ones at whole periods before it.
+    const std::size_t newer = available - 1 - i;
+    const auto age = static_cast<hal::TimeNs>(newer) * scales_.sample_period;
+    out[i] = decode(r + kAccelOffset, with_temp ? r + kTempOffset : nullptr, r + gyro_offset, counted_at - age);
+    out[i].read_at = counted_at;
+    out[i].latched_by = count_latched_by;
+    out[i].newer_records = static_cast<std::uint32_t>(newer);
     // No lower bound from FIFO reads: the FIFO keeps every sample (an overflow is detected and
     // restarts the stamping; a frozen chip's repeats are stamped too), so the evenly spaced
     // estimate has no gap to cross, and the bound from the read that emptied it, with its rule for
@@ -137,6 +142,7 @@ Mpu6050::PollResult Mpu6050::read_data_ready(std::span<ImuSample> out, hal::Time
   if (const Mpu6050Fault f = read(Register::INT_STATUS, burst); f != Mpu6050Fault::none) {
     return read_failed(f, now);
   }
+  const hal::TimeNs burst_latched_by = clock_.now();
   consecutive_read_failures_ = 0;
   const hal::TimeNs previous_emptied_at = emptied_at_;
   emptied_at_ = burst_at;  // reading INT_STATUS cleared DATA_RDY
@@ -144,6 +150,8 @@ Mpu6050::PollResult Mpu6050::read_data_ready(std::span<ImuSample> out, hal::Time
   const std::uint8_t* r = burst.data() + kBurstRecordOffset;
   out[0] = decode(r + kAccelOffset, r + kTempOffset, r + kGyroOffsetWithTemp, burst_at);
   out[0].not_before = previous_emptied_at;
+  out[0].read_at = burst_at;
+  out[0].latched_by = burst_latched_by;
   out[0].repeats_previous = repeats_previous(std::span(r, sizeof(FifoRecordWithTemp)), now);
   ++counters_.samples;
   return judge_freeze({1, Mpu6050Fault::none, false}, now);

@@ -1,5 +1,7 @@
 #include "driftless/estimator/estimator.hpp"
 
+#include <algorithm>
+
 namespace driftless::est {
 
 template <typename Scalar>
@@ -101,6 +103,30 @@ void Estimator<Scalar>::reset() {
   settle_.reset();
   watch_.reset();
   has_previous_ = false;
+  for (HeldSample& h : held_) h.valid = false;
+}
+
+template <typename Scalar>
+void Estimator<Scalar>::hold(std::size_t sensor, double t_s, Scalar command_rad, const CorrectedSensor& corrected) {
+  held_[sensor] = {true, t_s, command_rad, corrected};
+}
+
+// Linear interpolation between the sensor's two latest readings. Only back in time (the later
+// sensor to the earlier's instant), never ahead, and only across one sample interval at one servo
+// angle: otherwise the reading stays as it is, as every reading was before this alignment.
+template <typename Scalar>
+typename Estimator<Scalar>::CorrectedSensor Estimator<Scalar>::at_instant(std::size_t sensor, double t_s, double sensor_t_s,
+                                                                         Scalar command_rad,
+                                                                         const CorrectedSensor& corrected) const {
+  const HeldSample& h = held_[sensor];
+  if (!config_.align_sample_instants || !h.valid || h.command_rad != command_rad || !(sensor_t_s > t_s)) return corrected;
+  const double interval = sensor_t_s - h.t_s;
+  if (!(h.t_s <= t_s) || !(interval <= 1.5 * nominal_dt_s_)) return corrected;
+  const auto back = static_cast<Scalar>((sensor_t_s - t_s) / interval);
+  CorrectedSensor out;
+  out.gyro = corrected.gyro - back * (corrected.gyro - h.corrected.gyro);
+  out.accel = corrected.accel - back * (corrected.accel - h.corrected.accel);
+  return out;
 }
 
 template <typename Scalar>
@@ -141,6 +167,8 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step_single(int sen
   observe_temperature(sensor, sample);
   const Mat3T<Scalar> rotation = to_body(sensor, sample.command_rad[k]);
   const CorrectedSensor corrected = correct(k, sample);
+  hold(k, sample.t_s + (k == 1 ? sample.sensor2_offset_s : 0.0), sample.command_rad[k], corrected);
+  held_[1 - k].valid = false;
   out_.sensor_gyro_radps[k].noalias() = rotation * (corrected.gyro - gyro_.bias(sensor));
   out_.sensor_accel_mps2[k].noalias() = rotation * (corrected.accel - accel_.bias(sensor));
   out_.sensor_gyro_radps[1 - k].setZero();
@@ -159,13 +187,21 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
   std::array<Mat3T<Scalar>, kSensorCount> rotation;
   std::array<Vec3T<Scalar>, kSensorCount> gyro_b;
   std::array<Vec3T<Scalar>, kSensorCount> accel_b;
+  std::array<CorrectedSensor, kSensorCount> corrected;
+  const std::array<double, kSensorCount> sensor_t_s{sample.t_s, sample.t_s + sample.sensor2_offset_s};
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     observe_temperature(i, sample);
     rotation[k] = to_body(i, sample.command_rad[k]);
-    const CorrectedSensor corrected = correct(k, sample);
-    gyro_b[k].noalias() = rotation[k] * corrected.gyro;
-    accel_b[k].noalias() = rotation[k] * corrected.accel;
+    corrected[k] = correct(k, sample);
+  }
+  // Both readings at the earlier of the two instants (sensor 1's, as the firmware pairs them), for
+  // the filters and the output alike.
+  const double instant_s = std::min(sensor_t_s[0], sensor_t_s[1]);
+  for (std::size_t k = 0; k < kSensorCount; ++k) {
+    const CorrectedSensor c = at_instant(k, instant_s, sensor_t_s[k], sample.command_rad[k], corrected[k]);
+    gyro_b[k].noalias() = rotation[k] * c.gyro;
+    accel_b[k].noalias() = rotation[k] * c.accel;
   }
 
   const bool at_rest = out_.settled[0] && out_.settled[1];
@@ -179,6 +215,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     if (!a.accepted) out_.flags |= output_flags::accel_rejected;
     if (g.recovered || a.recovered) out_.flags |= output_flags::filter_recovered;
   }
+  for (std::size_t k = 0; k < kSensorCount; ++k) hold(k, sensor_t_s[k], sample.command_rad[k], corrected[k]);
 
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);

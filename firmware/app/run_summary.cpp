@@ -65,6 +65,11 @@ std::string format_summary(const RunFacts& facts, const fw::Superloop& loop, con
                      "{} times\n",
                      loop.publisher().frames_encoded(), facts.frames_recorded, loop.tx().frames_dropped(), facts.link_stalls,
                      c.overruns, c.data_ready_timeouts, c.data_ready_spurious, c.servo_errors, c.pwm_restarts);
+  out += fmt::format("  sample instants: from each sensor's data-ready edge, but {} and {} samples (sensor 1, 2) timed by "
+                     "the read alone; sensor 2's line: {} edges off the sample grid ignored; sensors differenced at one "
+                     "instant: {}\n",
+                     c.samples_timed_by_read[0], c.samples_timed_by_read[1], loop.data_ready_edges(1).off_grid(),
+                     loop.estimator().config().align_sample_instants ? "yes" : "no");
   const auto& g = loop.estimator().gyro_filter();
   const auto& a = loop.estimator().accel_filter();
   out += fmt::format("  filter: gyro {} updates ({} gated, {} recoveries), accel {} updates ({} gated, {} recoveries); "

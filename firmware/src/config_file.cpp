@@ -84,6 +84,7 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     else if (mode == "burst") c.imu.read_mode = ImuReadMode::burst;
     else issues.push_back({file, r.line("read_mode"), "imu.read_mode", "must be \"fifo\" or \"burst\""});
     r.boolean("fifo_temperature", c.imu.fifo_temperature);
+    r.boolean("align_sample_instants", e.align_sample_instants);
   });
   section("servo", [&](TableReader& r) {
     r.integer("pca9685_address", c.servo.pca9685_address, 0x40, 0x7f);

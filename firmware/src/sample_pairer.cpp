@@ -15,11 +15,11 @@ bool SamplePairer::pop(SamplePair& pair) {
   while (!q1.empty() && !q2.empty()) {
     const hal::TimeNs t1 = q1.front().timestamp;
     const hal::TimeNs t2 = q2.front().timestamp;
-    if (t1 - t2 > half_period_) {
+    if (t2 - t1 < earliest_) {
       q2.pop();  // sensor 2's head is older than anything sensor 1 still has
       ++unpaired_drops_;
       ++drops_since_pair_;
-    } else if (t2 - t1 > half_period_) {
+    } else if (t2 - t1 > latest_) {
       q1.pop();
       ++unpaired_drops_;
       ++drops_since_pair_;

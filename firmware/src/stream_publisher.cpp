@@ -1,5 +1,6 @@
 #include "driftless/firmware/stream_publisher.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -120,6 +121,7 @@ void StreamPublisher::publish_sample(const StreamSample& sample, const est::Esti
     m.temp2 = sample.temp_c[1];
     m.flags = sample.sample_flags;
     m.output_flags = out.flags;
+    m.sensor2_offset = static_cast<std::int16_t>(std::clamp(std::lround(sample.input.sensor2_offset_s * 1e6), -32767L, 32767L));
     queue(m);
   }
   if (rates_.bias_decimation > 0 && samples_seen_ % static_cast<std::uint64_t>(rates_.bias_decimation) == 0) {

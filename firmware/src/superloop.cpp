@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "driftless/firmware/as_transmitted.hpp"
@@ -38,7 +39,8 @@ Superloop::Superloop(const Board& board, const UnitConfig& config)
       period_ns_(sample_period_ns(config)),
       estimator_(config.estimator),
       sample_clock_{SampleClock(period_ns_), SampleClock(period_ns_)},
-      pairer_(period_ns_),
+      edges_{DataReadyEdges(period_ns_), DataReadyEdges(period_ns_)},
+      pairer_(period_ns_, config.estimator.align_sample_instants),
       publisher_(config, board.link != nullptr ? &tx_ : nullptr),
       commands_(config.link.system_id, config.link.component_id) {
   for (int i = 0; i < 2; ++i) {
@@ -164,6 +166,7 @@ void Superloop::wait_for_data() {
       case hal::EdgeWait::edge:
         if (on_sample_grid(event.timestamp)) {
           track_jitter(event.timestamp);
+          edges_[0].add(event.timestamp);
         } else {
           ++counters_.data_ready_spurious;
           return;  // reading on it is harmless, but it is no sample's edge: no wait, no jitter
@@ -222,17 +225,36 @@ void Superloop::track_jitter(hal::TimeNs edge) {
   }
 }
 
+void Superloop::collect_data_ready_edges(std::size_t sensor) {
+  hal::EdgeInput* line = board_.data_ready[sensor];
+  if (line == nullptr || sensor == 0) return;
+  hal::EdgeEvent event{};
+  // The kernel keeps 16 events: more than a few periods' worth is never waiting.
+  for (std::size_t n = 0; n < DataReadyEdges::kCapacity && line->wait_edge(0, event) == hal::EdgeWait::edge; ++n) {
+    edges_[sensor].add(event.timestamp);
+  }
+}
+
+hal::TimeNs Superloop::sample_instant(std::size_t sensor, const drv::ImuSample& sample) {
+  if (const std::optional<hal::TimeNs> edge = edges_[sensor].sample_instant(sample.read_at, sample.latched_by, sample.newer_records)) {
+    return sample_clock_[sensor].stamp(*edge, *edge);
+  }
+  ++counters_.samples_timed_by_read[sensor];
+  return sample_clock_[sensor].stamp(sample.timestamp, sample.not_before);
+}
+
 void Superloop::read_sensors() {
   for (std::size_t i = 0; i < 2; ++i) {
     drv::Mpu6050& imu = *imu_[i];
     const drv::Mpu6050::PollResult r = imu.poll(read_buffer_);
+    collect_data_ready_edges(i);
     // A flushed or overflowed FIFO lost samples: the even spacing no longer runs through the gap.
     if (r.fault == drv::Mpu6050Fault::fifo_overflow || r.fault == drv::Mpu6050Fault::fifo_misaligned) sample_clock_[i].reset();
     for (std::size_t k = 0; k < r.samples; ++k) {
       drv::ImuSample sample = read_buffer_[k];
       // Stamped even when withheld: the chip did take a sample in that period, so the even
       // spacing runs on through a freeze instead of falling a period behind per repeat.
-      sample.timestamp = sample_clock_[i].stamp(sample.timestamp, sample.not_before);
+      sample.timestamp = sample_instant(i, sample);
       if (const hal::TimeNs step = sample_clock_[i].clock_step(); step != 0) rebase_after_clock_step(step);
       // A frozen chip's repeat is no measurement: it must not reach the estimator as fresh.
       if (sample.repeats_previous) {
@@ -264,6 +286,7 @@ void Superloop::rebase_after_clock_step(hal::TimeNs step) {
   pairer_.clear(0);
   pairer_.clear(1);
   for (SampleClock& c : sample_clock_) c.reset();
+  for (DataReadyEdges& e : edges_) e.clear();
 }
 
 // A command the servo did not take is tried again on the next sample, not at the next change of
@@ -304,6 +327,11 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
 
   s.sample_seq = sample_seq_++;
   s.input.t_s = t_s;
+  if (first != nullptr && second != nullptr) {
+    // In whole µs, as DRIFTLESS_RAW_SAMPLE carries it, so that a replay sees the same input.
+    const hal::TimeNs offset_us = std::clamp<hal::TimeNs>((second->timestamp - first->timestamp) / 1000, -32767, 32767);
+    s.input.sensor2_offset_s = static_cast<double>(offset_us) / 1e6;
+  }
   std::uint16_t flags = 0;
   for (std::size_t i = 0; i < 2; ++i) {
     s.input.command_rad[i] = as_transmitted(commanded_[i]);

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "driftless/estimator/estimator.hpp"
@@ -16,6 +17,12 @@ struct SyntheticUnit {
   std::array<Eigen::Vector3d, 2> accel_bias{Eigen::Vector3d(0.3, -0.4, 0.5), Eigen::Vector3d(-0.2, 0.6, -0.1)};
   Eigen::Vector3d body_rate{1e-5, -3e-5, 4e-5};
   Eigen::Vector3d specific_force{0.1, -0.2, 9.80665};
+  // A sinusoidal part of the motion (vibration, a wobbling airframe), added to both.
+  Eigen::Vector3d rate_wobble = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_wobble = Eigen::Vector3d::Zero();
+  double wobble_hz = 0.0;
+  // Sensor 2 samples this long after sensor 1 (the sample carries it).
+  double sensor2_offset_s = 0.0;
   // True rate random walk of the biases (per sensor, same for all axes), units/s/√Hz.
   double gyro_bias_walk = 0.0;
   double accel_bias_walk = 0.0;
@@ -60,6 +67,7 @@ struct SyntheticUnit {
     const est::ScheduleState state = est::schedule_at(config.schedule, t);
     est::DualImuSample s;
     s.t_s = t;
+    s.sensor2_offset_s = sensor2_offset_s;
     for (int i = 0; i < 2; ++i) {
       const auto k = static_cast<std::size_t>(i);
       s.command_rad[k] = state.command_rad[k];
@@ -70,8 +78,10 @@ struct SyntheticUnit {
       const Eigen::Matrix3d r = rotation(i, state.command_rad[k] + landing_rad[k]);
       if (gyro_bias_walk > 0.0) gyro_bias[k] += walk_step(gyro_bias_walk, dt);
       if (accel_bias_walk > 0.0) accel_bias[k] += walk_step(accel_bias_walk, dt);
-      s.gyro_radps[k] = r.transpose() * body_rate + gyro_bias_at(k, t) + noise(config.gyro.noise_density[k], dt);
-      s.accel_mps2[k] = r.transpose() * specific_force + accel_bias_at(k, t) + noise(config.accel.noise_density[k], dt);
+      const double wobble = std::sin(2.0 * std::numbers::pi * wobble_hz * (t + (k == 1 ? sensor2_offset_s : 0.0)));
+      s.gyro_radps[k] = r.transpose() * (body_rate + wobble * rate_wobble) + gyro_bias_at(k, t) + noise(config.gyro.noise_density[k], dt);
+      s.accel_mps2[k] = r.transpose() * (specific_force + wobble * force_wobble) + accel_bias_at(k, t) +
+                        noise(config.accel.noise_density[k], dt);
       s.temp_c[k] = temperature(k, t);
     }
     started_ = true;
@@ -89,6 +99,7 @@ template <typename Scalar>
 est::DualImuSampleT<Scalar> to_scalar(const est::DualImuSample& s) {
   est::DualImuSampleT<Scalar> out;
   out.t_s = s.t_s;
+  out.sensor2_offset_s = s.sensor2_offset_s;
   for (std::size_t i = 0; i < 2; ++i) {
     out.command_rad[i] = static_cast<Scalar>(s.command_rad[i]);
     out.gyro_radps[i] = s.gyro_radps[i].cast<Scalar>();

@@ -98,7 +98,9 @@ TEST(FirmwareFieldFaults, ADeadDataReadyLineIsCountedAndTheUnitReadsOnItsOwnCloc
   const Outcome clean = run_with({});
   const Outcome o = run_with({typical(sim::FaultKind::drdy_missing)});
   EXPECT_GE(o.loop.data_ready_timeouts, 50U);  // 1 s at one timeout per three periods: ~66
-  EXPECT_EQ(o.loop.pairs, clean.loop.pairs);   // no sample lost: the FIFO kept them
+  // No sample lost: the FIFO kept them. Without edges sensor 1's samples are timed from the reads,
+  // up to a period off, so a clock slip during the fault may fall one sample from where it fell.
+  EXPECT_NEAR(static_cast<double>(o.loop.pairs), static_cast<double>(clean.loop.pairs), 1.0);
   EXPECT_LT(o.longest_gap_s, 0.05);
 }
 
@@ -106,7 +108,8 @@ TEST(FirmwareFieldFaults, SpuriousDataReadyEdgesAreCountedAndNoSampleIsLost) {
   const Outcome clean = run_with({});
   const Outcome o = run_with({typical(sim::FaultKind::drdy_spurious)});
   EXPECT_GT(o.loop.data_ready_spurious, 250U);  // ~500 injected; those within a quarter period of the grid pass
-  EXPECT_EQ(o.loop.pairs, clean.loop.pairs);
+  // As with a dead line: a stray edge can leave a few samples timed from the read.
+  EXPECT_NEAR(static_cast<double>(o.loop.pairs), static_cast<double>(clean.loop.pairs), 1.0);
 }
 
 TEST(FirmwareFieldFaults, ABusHeldLowIsCountedOnBothSensorsAndBothComeBack) {

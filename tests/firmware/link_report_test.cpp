@@ -15,8 +15,8 @@ TEST(FirmwareLinkReport, DescriptionSaysWhatWouldFit) {
   const std::string text = describe_link_budget(streams, 115200);
   EXPECT_NE(text.find("DRIFTLESS_RAW_SAMPLE"), std::string::npos) << text;
   EXPECT_NE(text.find("does not fit"), std::string::npos) << text;
-  EXPECT_NE(text.find("up to 112.7 Hz"), std::string::npos) << text;
-  EXPECT_NE(text.find("204444 baud"), std::string::npos) << text;  // 18400 B/s * 10 / 0.9
+  EXPECT_NE(text.find("up to 110.3 Hz"), std::string::npos) << text;
+  EXPECT_NE(text.find("208889 baud"), std::string::npos) << text;  // 18800 B/s * 10 / 0.9
   EXPECT_NE(describe_link_budget(streams, 460800).find(": fits\n"), std::string::npos);
 }
 

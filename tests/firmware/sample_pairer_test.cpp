@@ -14,6 +14,41 @@ drv::ImuSample at(hal::TimeNs t) {
   return s;
 }
 
+// Issue 13: to be interpolated back to sensor 1's instant, sensor 2's half must be the sample it
+// took next; without alignment, the nearest either way, as before.
+TEST(FirmwareSamplePairer, SensorTwosHalfIsTheNextSampleWhenAlignedElseTheNearest) {
+  for (const hal::TimeNs lead : {hal::TimeNs{800'000}, hal::TimeNs{1'500'000}, hal::TimeNs{2'400'000}}) {
+    for (const bool aligned : {true, false}) {
+      fw::SamplePairer pairer(kPeriod, aligned);
+      // Sensor 2 samples `lead` before each of sensor 1's instants.
+      for (hal::TimeNs k = 1; k <= 20; ++k) {
+        pairer.push(0, at(k * kPeriod));
+        pairer.push(1, at(k * kPeriod - lead));
+      }
+      fw::SamplePair pair;
+      int pairs = 0;
+      while (pairer.pop(pair)) {
+        const hal::TimeNs offset = pair.sensor[1].timestamp - pair.sensor[0].timestamp;
+        EXPECT_EQ(offset, aligned ? kPeriod - lead : -lead) << "lead " << lead << (aligned ? ", aligned" : "");
+        ++pairs;
+      }
+      EXPECT_EQ(pairs, aligned ? 19 : 20) << "lead " << lead;
+      EXPECT_EQ(pairer.unpaired_drops(), aligned ? 1u : 0u);  // sensor 2's first sample has no partner
+    }
+  }
+  // Two chips on one clock: sensor 2 a few µs early is still sensor 1's partner, not the next one's.
+  fw::SamplePairer pairer(kPeriod, true);
+  for (hal::TimeNs k = 1; k <= 5; ++k) {
+    pairer.push(0, at(k * kPeriod));
+    pairer.push(1, at(k * kPeriod - (k % 2 == 0 ? 20'000 : -20'000)));
+  }
+  fw::SamplePair pair;
+  int pairs = 0;
+  while (pairer.pop(pair)) ++pairs;
+  EXPECT_EQ(pairs, 5);
+  EXPECT_EQ(pairer.unpaired_drops(), 0u);
+}
+
 TEST(FirmwareSamplePairer, StampsThatNeverMatchAreReportedAsLostPairingAndAPairEndsIt) {
   fw::SamplePairer pairer(kPeriod);
   fw::SamplePair pair;

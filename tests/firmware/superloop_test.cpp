@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <vector>
 
 #include "driftless/estimator/schedule.hpp"
 #include "driftless/mavlink/dialect.hpp"
@@ -107,6 +111,63 @@ TEST(FirmwareSuperloop, AShortFreezeOfEitherSensorIsFlaggedAndNeverFedAsFresh) {
       }
       EXPECT_GT(dual, 0.97 * last_second) << name;
     }
+  }
+}
+
+// Issue 13: sensor 2 is read just after sensor 1's data-ready edge, so the read bounded its
+// instant up to a whole period late and the two halves of a pair were up to 2.5 ms apart in truth
+// while the stream said they were one instant. Each sensor's samples are now timed by its own
+// edge, and sensor 2's instant goes out as its offset from sensor 1's.
+TEST(FirmwareSuperloop, EachSensorIsTimedByItsOwnDataReadyEdge) {
+  for (const fw::ImuReadMode mode : {fw::ImuReadMode::fifo, fw::ImuReadMode::burst}) {
+    const auto name = ::testing::Message() << (mode == fw::ImuReadMode::fifo ? "fifo" : "burst");
+    fw::UnitConfig config;
+    config.imu.read_mode = mode;
+    SimRun run(SimRun::scenario("flight", sim::UnitPreset::datasheet), config, 3);
+    std::vector<hal::TimeNs> taken[2];
+    run.board.add_truth_sink([&](const sim::TruthSample& t) { taken[0].push_back(std::llround(t.t_s * 1e9)); });
+    run.unit.imu(1).set_sample_listener([&](hal::TimeNs t) { taken[1].push_back(t); });
+    run.keep_samples = true;
+    ASSERT_TRUE(run.start()) << run.last_error;
+    run.run_for(30.0);
+    const hal::TimeNs boot = run.loop->boot_time();
+    // How far an instant lies from the nearest sample the chip really took.
+    auto error_ns = [&](int sensor, hal::TimeNs t) {
+      const std::vector<hal::TimeNs>& v = taken[sensor];
+      const auto it = std::lower_bound(v.begin(), v.end(), t);
+      hal::TimeNs best = std::numeric_limits<hal::TimeNs>::max();
+      if (it != v.end()) best = *it - t;
+      if (it != v.begin()) best = std::min(best, t - *std::prev(it));
+      return best;
+    };
+    std::size_t pairs = 0;
+    std::size_t to_the_microsecond = 0;
+    hal::TimeNs worst = 0;
+    double earliest_offset_s = 1.0;
+    double latest_offset_s = -1.0;
+    for (const fw::StreamSample& s : run.samples) {
+      constexpr std::uint16_t kBothFresh = 0x03 | 0x18;  // gyro and accel of sensor 1 and of sensor 2
+      // Until the first edges are in, the read is all there is (the start-up's first samples).
+      if ((s.sample_flags & kBothFresh) != kBothFresh || s.input.t_s < 0.5) continue;
+      // The stream's instants are whole µs: truncated, so up to 1 µs early; the offset is rounded to whole µs as well.
+      const hal::TimeNs t1 = boot + static_cast<hal::TimeNs>(s.time_usec) * 1000;
+      const hal::TimeNs t2 = t1 + std::llround(s.input.sensor2_offset_s * 1e9);
+      const hal::TimeNs e = std::max(error_ns(0, t1), error_ns(1, t2));
+      ++pairs;
+      if (e <= 2'000) ++to_the_microsecond;
+      worst = std::max(worst, e);
+      earliest_offset_s = std::min(earliest_offset_s, s.input.sensor2_offset_s);
+      latest_offset_s = std::max(latest_offset_s, s.input.sensor2_offset_s);
+    }
+    ASSERT_GT(pairs, 5000u) << name;
+    // The few reads whose count an edge crossed are timed on from the last edge: tens of µs.
+    EXPECT_GT(static_cast<double>(to_the_microsecond), 0.95 * static_cast<double>(pairs)) << name;
+    EXPECT_LT(worst, 50'000) << name << ": a sample timed a period off";
+    EXPECT_GT(latest_offset_s - earliest_offset_s, 1e-3) << name << ": the two chips' phases drift, and the offset says so";
+    // Sensor 2's half is the sample it took next after sensor 1's (a tenth of a period's grace).
+    EXPECT_GE(earliest_offset_s, -0.5e-3) << name;
+    EXPECT_LT(latest_offset_s, 4.5e-3) << name;
+    EXPECT_LT(static_cast<double>(run.loop->counters().samples_timed_by_read[1]), 0.05 * static_cast<double>(pairs)) << name;
   }
 }
 

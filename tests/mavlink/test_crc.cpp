@@ -60,7 +60,7 @@ TEST(MavlinkCrc, GeneratedPayloadLengths) {
   EXPECT_EQ(msg::CommandAck::info.min_payload_length, 3);
   EXPECT_EQ(msg::CommandAck::info.max_payload_length, 10);
   // 8 + 4 + 12 floats + 4 floats + 2 + 2
-  EXPECT_EQ(msg::DriftlessRawSample::info.max_payload_length, 80);
+  EXPECT_EQ(msg::DriftlessRawSample::info.max_payload_length, 82);  // 80 + the sensor2_offset extension
 }
 
 TEST(MavlinkCrc, WireOrderSortsBySizeStablyWithExtensionsLast) {

@@ -59,9 +59,10 @@ TEST(ToolsPowerCut, ARecordingKilledAtAnyMomentGivesEveryCompleteRecord) {
     SCOPED_TRACE(after);
     const fs::path cut = dir / (std::string("cut_") + after + ".tlog");
     run_tool(std::string("timeout -s KILL ") + after + " " + run + quoted(cut), dir);  // 137: killed
+    // Killed before it opened the file or before its first write reached it (a loaded machine), or
+    // after the run ended: nothing to recover, or nothing cut.
+    if (!fs::exists(cut)) continue;
     const std::size_t size = fs::file_size(cut);
-    // Killed before its first write reached the file (a loaded machine), or after the run ended:
-    // nothing to recover, or nothing cut.
     if (size == 0 || size == fs::file_size(dir / "whole.tlog")) continue;
     ++cuts_examined;
     expect_prefix(cut, dir / "whole.tlog");

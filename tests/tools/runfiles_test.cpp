@@ -34,7 +34,7 @@ TEST(ToolsRunfiles, HeadersAreExactlyTheSpecifiedColumns) {
             "t_s,bg1_x,bg1_y,bg1_z,bg2_x,bg2_y,bg2_z,ba1_x,ba1_y,ba1_z,ba2_x,ba2_y,ba2_z,sbg1_x,sbg1_y,sbg1_z,sbg2_x,"
             "sbg2_y,sbg2_z,sba1_x,sba1_y,sba1_z,sba2_x,sba2_y,sba2_z");
   EXPECT_EQ(first_line(dir / "r.csv"),
-            "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2");
+            "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2,sensor2_offset_s");
   { run::StatusWriter(dir / "s.csv").close(); }
   EXPECT_EQ(first_line(dir / "s.csv"),
             "t_s,schedule_state,output_flags,calibration_id,rotation_enabled,servos_held_out,gyro_updates,accel_updates,"
@@ -124,7 +124,10 @@ TEST(ToolsRunfiles, RowsReadBackBitExact) {
     ASSERT_EQ(raw[k].accel_mps2, expected.accel_mps2);
     ASSERT_EQ(raw[k].command_rad, expected.command_rad);
     ASSERT_EQ(raw[k].temp_c, expected.temp_c);
+    ASSERT_EQ(raw[k].sensor2_offset_s, expected.sensor2_offset_s);
   }
+  EXPECT_EQ(raw[5].sensor2_offset_s, static_cast<double>(s.raw[5].sensor2_offset) / 1e6);
+  EXPECT_NE(raw[5].sensor2_offset_s, 0.0);
   const auto bias = run::read_bias_file(dir / "bias.csv");
   ASSERT_EQ(bias.size(), s.bias.size());
   EXPECT_EQ(bias.back().gyro_sigma_radps, run::bias_row(s.bias.back()).gyro_sigma_radps);
@@ -257,6 +260,13 @@ TEST(ToolsRunfiles, ARawRowMustBeFiniteInOrderAndEachSensorWholeOrMissing) {
   EXPECT_EQ(column_of(row, std::nullopt), "temp2");
   row.temp_c[1] = nan;  // no temperature reading with this sample (imu.fifo_temperature off)
   EXPECT_EQ(column_of(row, std::nullopt), "");
+  row = good_raw_row(1.0);
+  row.sensor2_offset_s = -0.0025;
+  EXPECT_EQ(column_of(row, std::nullopt), "");
+  row.sensor2_offset_s = 2.0;  // pairs are half a period apart at most: this is damage
+  EXPECT_EQ(column_of(row, std::nullopt), "sensor2_offset_s");
+  row.sensor2_offset_s = nan;
+  EXPECT_EQ(column_of(row, std::nullopt), "sensor2_offset_s");
 
   // Sensor 2 wholly missing (the unit ran on sensor 1 alone) is a good row; both missing is not.
   row = good_raw_row(1.0);
@@ -268,6 +278,28 @@ TEST(ToolsRunfiles, ARawRowMustBeFiniteInOrderAndEachSensorWholeOrMissing) {
   row.accel_mps2[0] = {nan, nan, nan};
   row.temp_c[0] = nan;
   EXPECT_EQ(column_of(row, std::nullopt), "g1_x");
+}
+
+// raw.csv files written before sensor2_offset_s was carried end at temp2: they read as they did,
+// with sensor 2 at sensor 1's instant; the other columns stay required.
+TEST(ToolsRunfiles, ARawFileWithoutTheOffsetColumnReadsAsOffsetZero) {
+  const std::string old_file =
+      "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1,temp2\n"
+      "1,1.57,-1.57,0.01,0.02,0.03,0.1,0.2,9.8,0.04,0.05,0.06,0.3,0.4,9.7,25,26\n"
+      "1.005,1.57,-1.57,0.01,0.02,0.03,0.1,0.2,9.8,0.04,0.05,0.06,0.3,0.4,9.7,25,26\n";
+  run::RawReader reader(csv::CsvText{old_file, "old/raw.csv"});
+  run::RawRow row;
+  std::size_t rows = 0;
+  while (reader.next(row)) {
+    EXPECT_EQ(row.sensor2_offset_s, 0.0);
+    EXPECT_EQ(row.accel_mps2[1][2], 9.7);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2u);
+  const std::string without_temp2 =
+      "t_s,cmd1,cmd2,g1_x,g1_y,g1_z,a1_x,a1_y,a1_z,g2_x,g2_y,g2_z,a2_x,a2_y,a2_z,temp1\n"
+      "1,1.57,-1.57,0.01,0.02,0.03,0.1,0.2,9.8,0.04,0.05,0.06,0.3,0.4,9.7,25\n";
+  EXPECT_THROW(run::RawReader(csv::CsvText{without_temp2, "older/raw.csv"}), csv::CsvError);
 }
 
 // Found by fuzz_replay_csv: a raw.csv whose last line lost its line break (its writer was cut off)

@@ -153,6 +153,9 @@ inline SyntheticStream make_stream(std::size_t samples, std::uint64_t seed = 1) 
     raw.temp2 = 26.0f;
     in.temp_c = {static_cast<double>(raw.temp1), static_cast<double>(raw.temp2)};
     raw.flags = 0x3F;
+    // The two chips' phases drift apart: sensor 2's offset sweeps the whole ±2.5 ms.
+    raw.sensor2_offset = static_cast<std::int16_t>(-2400 + static_cast<int>((37 * k) % 4800));
+    in.sensor2_offset_s = static_cast<double>(raw.sensor2_offset) / 1e6;
     const est::EstimatorOutput& out = estimator.step(in);
     raw.output_flags = out.flags;
 

@@ -29,6 +29,7 @@ const std::vector<std::string>& raw_columns() {
     for (const char* name : {"g1", "a1", "g2", "a2"}) append_xyz(c, name);
     c.emplace_back("temp1");
     c.emplace_back("temp2");
+    c.emplace_back("sensor2_offset_s");  // optional when read: files before it lack the column
     return c;
   }();
   return columns;

@@ -44,6 +44,7 @@ void RawWriter::write(const RawRow& row) {
   append(cells, row.accel_mps2[1]);
   cells.emplace_back(row.temp_c[0]);
   cells.emplace_back(row.temp_c[1]);
+  cells.emplace_back(row.sensor2_offset_s);
   csv_.write_row(cells);
   ++rows_;
 }

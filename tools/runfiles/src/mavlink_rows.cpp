@@ -42,6 +42,7 @@ RawRow raw_row(const mav::msg::DriftlessRawSample& m) {
   row.gyro_radps = {widen(m.gyro1), widen(m.gyro2)};
   row.accel_mps2 = {widen(m.accel1), widen(m.accel2)};
   row.temp_c = {static_cast<double>(m.temp1), static_cast<double>(m.temp2)};
+  row.sensor2_offset_s = static_cast<double>(m.sensor2_offset) / 1e6;
   // Exactly one sensor fresh: the unit ran on it alone, and the other's zeros are no reading.
   using F = mav::DriftlessSampleFlags;
   const bool fresh1 = (m.flags & static_cast<std::uint16_t>(F::gyro1_fresh)) != 0;
@@ -91,6 +92,7 @@ est::DualImuSample estimator_input(const RawRow& row) {
     s.accel_mps2[i] = to_vector(row.accel_mps2[i]);
     s.temp_c[i] = row.temp_c[i];
   }
+  s.sensor2_offset_s = row.sensor2_offset_s;
   return s;
 }
 

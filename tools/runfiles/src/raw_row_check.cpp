@@ -8,12 +8,16 @@
 namespace driftless::run {
 namespace {
 
-// raw_columns() order: t_s, cmd1, cmd2, then per sensor g_x..z, a_x..z, then temp1, temp2.
+// raw_columns() order: t_s, cmd1, cmd2, then per sensor g_x..z, a_x..z, then temp1, temp2,
+// sensor2_offset_s.
 constexpr std::size_t kTimeColumn = 0;
 constexpr std::size_t kCommandColumn = 1;
 constexpr std::size_t gyro_column(std::size_t sensor, std::size_t axis) { return 3 + 6 * sensor + axis; }
 constexpr std::size_t accel_column(std::size_t sensor, std::size_t axis) { return 6 + 6 * sensor + axis; }
 constexpr std::size_t temp_column(std::size_t sensor) { return 15 + sensor; }
+constexpr std::size_t kSensor2OffsetColumn = 17;
+// The two chips' instants are paired within half a period; a second is no offset but damage.
+constexpr double kMaxSensor2OffsetS = 1.0;
 
 std::string seconds_text(double s) {
   char text[40];
@@ -68,6 +72,8 @@ std::optional<RawRowProblem> check_raw_row(const RawRow& row, std::optional<doub
   for (std::size_t i = 0; i < 2; ++i) {
     if (!std::isfinite(row.command_rad[i])) return RawRowProblem{kCommandColumn + i, "the servo command is not a finite angle"};
   }
+  if (!(std::abs(row.sensor2_offset_s) <= kMaxSensor2OffsetS))
+    return RawRowProblem{kSensor2OffsetColumn, "sensor 2's time offset must be a finite number of at most 1 s"};
   const SensorCheck first = check_sensor(row, 0);
   const SensorCheck second = check_sensor(row, 1);
   for (const SensorCheck& c : {first, second}) {

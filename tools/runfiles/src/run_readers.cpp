@@ -30,19 +30,23 @@ void note_torn_tail(const Reader& reader, std::vector<std::string>* notes) {
 }  // namespace
 
 NumericRowReader::NumericRowReader(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                                   ReadOptions options)
+                                   ReadOptions options, std::size_t optional_from)
     : csv_(path, csv_options(options)), names_(columns), options_(options) {
-  find_columns();
+  find_columns(optional_from);
 }
 
-NumericRowReader::NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options)
+NumericRowReader::NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options,
+                                   std::size_t optional_from)
     : csv_(table, csv_options(options)), names_(columns), options_(options) {
-  find_columns();
+  find_columns(optional_from);
 }
 
-void NumericRowReader::find_columns() {
+void NumericRowReader::find_columns(std::size_t optional_from) {
   index_.reserve(names_.size());
-  for (const auto& name : names_) index_.push_back(csv_.require_column(name));
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    if (k >= optional_from) index_.push_back(csv_.find_column(names_[k]).value_or(kAbsent));
+    else index_.push_back(csv_.require_column(names_[k]));
+  }
 }
 
 bool NumericRowReader::next(std::vector<double>& values) {
@@ -53,7 +57,7 @@ bool NumericRowReader::next(std::vector<double>& values) {
         if (const auto& torn = csv_.torn_tail()) skipped_.torn_tail = csv::describe_torn_tail(csv_.file_name(), *torn);
         return false;
       }
-      for (std::size_t k = 0; k < index_.size(); ++k) values[k] = csv_.number(index_[k]);
+      for (std::size_t k = 0; k < index_.size(); ++k) values[k] = index_[k] == kAbsent ? 0.0 : csv_.number(index_[k]);
       return true;
     } catch (const csv::CsvError& e) {
       // An unreadable file (I/O error) is never a skippable row.
@@ -85,10 +89,11 @@ long long NumericRowReader::whole_number(std::size_t k, long long max) const {
 }
 
 // A sensor that delivered nothing for a sample has "nan" in its fields, so raw.csv always allows it.
+// sensor2_offset_s, the last column, came later: a file without it reads as offset 0.
 RawReader::RawReader(const std::filesystem::path& path, ReadOptions options)
-    : reader_(path, raw_columns(), ReadOptions{options.skip_bad_rows, true}) {}
+    : reader_(path, raw_columns(), ReadOptions{options.skip_bad_rows, true}, raw_columns().size() - 1) {}
 RawReader::RawReader(const csv::CsvText& table, ReadOptions options)
-    : reader_(table, raw_columns(), ReadOptions{options.skip_bad_rows, true}) {}
+    : reader_(table, raw_columns(), ReadOptions{options.skip_bad_rows, true}, raw_columns().size() - 1) {}
 
 bool RawReader::next(RawRow& row) {
   while (reader_.next(values_)) {
@@ -100,6 +105,7 @@ bool RawReader::next(RawRow& row) {
     row.gyro_radps[1] = take3(values_, k);
     row.accel_mps2[1] = take3(values_, k);
     row.temp_c = {values_[k], values_[k + 1]};
+    row.sensor2_offset_s = values_[k + 2];
     if (const auto problem = check_raw_row(row, last_t_s_)) {
       reader_.refuse_row(problem->column, problem->message);
       continue;

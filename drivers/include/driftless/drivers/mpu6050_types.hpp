@@ -96,6 +96,12 @@ struct ImuSample {
   // A gap (a lost, withheld or overwritten sample) cannot leave an estimate of the instant that
   // respects both bounds more than one read interval early.
   hal::TimeNs not_before = 0;
+  // The read that returned it: when it began, when the chip had certainly latched the FIFO count
+  // (or the output registers) it answered with, and how many newer records that count held. With
+  // these the data-ready edges say which was this sample's (fw::DataReadyEdges).
+  hal::TimeNs read_at = 0;
+  hal::TimeNs latched_by = 0;
+  std::uint32_t newer_records = 0;
   std::array<double, 3> gyro_radps{};
   std::array<double, 3> accel_mps2{};
   double temp_c = 0.0;

@@ -2,7 +2,9 @@
 // One DriftLess estimator step per dual-IMU sample: correct each sensor with its calibration
 // (scale, misalignment, g-sensitivity), de-rotate both with their commanded angles (or the
 // calibrated end-point rotations) plus the estimated landing errors, difference them, predict both bias filters every sample and update them only while
-// both sensors are settled, then combine the corrected signals. No heap, no I/O.
+// both sensors are settled, then combine the corrected signals. The two chips sample at instants up
+// to half a period apart: the difference is taken between readings brought to one instant. No heap,
+// no I/O.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -24,6 +26,10 @@ struct DualImuSampleT {
   // Die temperature of each sensor, °C; NaN when the sample carries none (the filters then keep
   // the last ΔT). Used only by filters with temperature coefficients.
   std::array<Scalar, kSensorCount> temp_c{std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
+  // Sensor 2's sampling instant minus sensor 1's (t_s is sensor 1's), s: the two chips run on
+  // their own clocks and sample up to half a period apart. 0 where it is not known (a recording
+  // made before it was carried, a board without sensor 2's data-ready line).
+  double sensor2_offset_s = 0.0;
 };
 
 // Bits of EstimatorOutput::flags; the stream and the CSV files carry them unchanged.
@@ -103,6 +109,22 @@ class Estimator {
   // The gyro difference, biases removed, as a measurement of the landings (geometry.landing_from_gyro).
   void observe_landings_through_gyro(const std::array<Vec3T<Scalar>, kSensorCount>& gyro_b,
                                      const std::array<Mat3T<Scalar>, kSensorCount>& rotation);
+
+  // Each sensor's previous corrected sample, in its own frame, at its own instant: the later of
+  // the two sensors of a pair is interpolated back to the earlier one's instant, so that the
+  // difference the filters see is of one instant (EstimatorConfig::align_sample_instants).
+  struct HeldSample {
+    bool valid = false;
+    double t_s = 0.0;
+    Scalar command_rad = 0;
+    CorrectedSensor corrected{Vec3T<Scalar>::Zero(), Vec3T<Scalar>::Zero()};
+  };
+  std::array<HeldSample, kSensorCount> held_;
+  void hold(std::size_t sensor, double t_s, Scalar command_rad, const CorrectedSensor& corrected);
+  // Sensor `sensor`'s reading at `t_s`, between its held sample and `corrected` (taken at
+  // `sensor_t_s`), or `corrected` itself when the held one cannot serve.
+  CorrectedSensor at_instant(std::size_t sensor, double t_s, double sensor_t_s, Scalar command_rad,
+                             const CorrectedSensor& corrected) const;
 
   bool has_previous_ = false;
   double previous_t_s_ = 0.0;

@@ -31,6 +31,10 @@ struct EstimatorConfig {
   // calibration is loaded; its end-point rotations live in `geometry`).
   std::array<SensorCalibration, kSensorCount> sensor_calibration{};
   std::uint32_t calibration_id = 0;  // 0: uncalibrated
+  // The later sensor of each pair is interpolated back to the earlier one's instant (with
+  // DualImuSample::sensor2_offset_s) before the two are differenced: under vibration and turns,
+  // readings 2.5 ms apart differ by more than the sensors' noise (docs/results.md, flight).
+  bool align_sample_instants = true;
 };
 
 // The landing σ of each servo the accelerometer filter runs with: 0 for both unless both servos'

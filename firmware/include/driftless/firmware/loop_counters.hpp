@@ -1,6 +1,7 @@
 #pragma once
 // What the loop itself counts: timing, servos and sensor restarts (the drivers, the pairer, the
 // transmit queue and the command handler keep their own). Counters only grow.
+#include <array>
 #include <cstdint>
 
 namespace driftless::fw {
@@ -19,6 +20,9 @@ struct LoopCounters {
   std::uint32_t repeated_samples_withheld = 0;  // bit-identical to the chip's previous: frozen data
   std::uint32_t pairing_losses = 0;       // SamplePairer::pairing_lost() became true
   std::uint32_t clock_steps = 0;          // the board's clock jumped or went back (SampleClock)
+  // Samples whose instant no data-ready edge gave (a line not wired, dead or missing edges): timed
+  // from the read alone, up to a period late (DataReadyEdges).
+  std::array<std::uint64_t, 2> samples_timed_by_read{};
 };
 
 }  // namespace driftless::fw

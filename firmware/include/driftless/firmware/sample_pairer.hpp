@@ -2,7 +2,13 @@
 // Pairs the samples of two free-running MPU6050s. Their internal oscillators differ by up to a
 // few tenths of a percent, so over minutes one sensor delivers extra samples; pairing by order
 // would let the pair drift apart in time. Pairing by time stamp keeps the two halves of every
-// pair within half a sample period, and each sample that has no partner is dropped and counted.
+// pair within a sample period, and each sample that has no partner is dropped and counted.
+//
+// Where the two are brought to one instant (EstimatorConfig::align_sample_instants) sensor 2's
+// half is the one taken next after sensor 1's (up to a tenth of a period before it, so that two
+// chips on one clock, whose edges jitter about the same instant, do not chatter between partners):
+// sensor 2 is then interpolated back to sensor 1's instant, which the stream carries. Otherwise
+// the nearest, within half a period either way.
 #include <array>
 #include <cstdint>
 
@@ -50,7 +56,9 @@ class SamplePairer {
   // in between (0.2 s of one sensor at 200 Hz) is pairing that has failed, whatever the cause.
   static constexpr std::uint32_t kDropsBeforePairingLost = 40;
 
-  explicit SamplePairer(hal::TimeNs sample_period) : half_period_(sample_period / 2) {}
+  explicit SamplePairer(hal::TimeNs sample_period, bool sensor2_after = false)
+      : earliest_(sensor2_after ? -sample_period / 10 : -sample_period / 2),
+        latest_(sensor2_after ? sample_period - sample_period / 10 - 1 : sample_period / 2) {}
 
   void push(int sensor, const drv::ImuSample& sample);
   // The oldest complete pair, dropping unpartnered samples on the way.
@@ -66,7 +74,9 @@ class SamplePairer {
   std::uint32_t overflow_drops() const { return overflow_drops_; }
 
  private:
-  hal::TimeNs half_period_;
+  // Sensor 2's instant minus sensor 1's in a pair: at least earliest_, at most latest_.
+  hal::TimeNs earliest_;
+  hal::TimeNs latest_;
   std::array<FixedQueue<drv::ImuSample, kQueueCapacity>, 2> queue_;
   std::uint32_t unpaired_drops_ = 0;
   std::uint32_t overflow_drops_ = 0;

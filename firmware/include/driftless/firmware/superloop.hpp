@@ -14,6 +14,7 @@
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/firmware/board.hpp"
 #include "driftless/firmware/command_handler.hpp"
+#include "driftless/firmware/data_ready_edges.hpp"
 #include "driftless/firmware/loop_counters.hpp"
 #include "driftless/firmware/sample_clock.hpp"
 #include "driftless/firmware/sample_pairer.hpp"
@@ -68,6 +69,7 @@ class Superloop final : public CommandTarget {
   const LoopCounters& counters() const { return counters_; }
   const drv::Mpu6050& imu(int sensor) const { return *imu_[static_cast<std::size_t>(sensor)]; }
   const SamplePairer& pairer() const { return pairer_; }
+  const DataReadyEdges& data_ready_edges(int sensor) const { return edges_[static_cast<std::size_t>(sensor)]; }
   const TxQueue& tx() const { return tx_; }
   const StreamPublisher& publisher() const { return publisher_; }
   const CommandHandler& commands() const { return commands_; }
@@ -93,6 +95,11 @@ class Superloop final : public CommandTarget {
   // configuration (a brown-out), and the servos' pulses driven again.
   void watch_pwm_chip();
   void rebase_after_clock_step(hal::TimeNs step);
+  // Sensor 2's edges queued since the last read (sensor 1's come through wait_for_data).
+  void collect_data_ready_edges(std::size_t sensor);
+  // The sample's instant on its sensor's sample clock: from its data-ready edge where the edges
+  // say it, else from the read's bounds.
+  hal::TimeNs sample_instant(std::size_t sensor, const drv::ImuSample& sample);
 
   Board board_;
   UnitConfig config_;
@@ -103,6 +110,7 @@ class Superloop final : public CommandTarget {
   std::array<std::unique_ptr<drv::Servo>, 2> servo_;
   est::Estimator<double> estimator_;
   std::array<SampleClock, 2> sample_clock_;
+  std::array<DataReadyEdges, 2> edges_;
   SamplePairer pairer_;
   TxQueue tx_;
   StreamPublisher publisher_;

@@ -37,6 +37,9 @@ struct RawRow {
   PerSensor3 gyro_radps{};  // NaN for a sensor that delivered nothing for this sample
   PerSensor3 accel_mps2{};
   std::array<double, 2> temp_c{};
+  // Sensor 2's sampling instant minus t_s (DRIFTLESS_RAW_SAMPLE.sensor2_offset); 0 in a
+  // recording made before it was carried.
+  double sensor2_offset_s = 0.0;
 };
 
 // One DRIFTLESS_STATUS, as driftless-recv receives it: what the unit says of itself.

@@ -4,6 +4,7 @@
 // skip_bad_rows a bad row is skipped and counted instead (the first few are kept for the report).
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,8 +33,12 @@ struct SkippedRows {
 // Streams the named numeric columns of a table.
 class NumericRowReader {
  public:
-  NumericRowReader(const std::filesystem::path& path, const std::vector<std::string>& columns, ReadOptions options = {});
-  NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options = {});
+  // Columns from index `optional_from` on may be absent (a file written before they were added):
+  // an absent one reads as 0.
+  NumericRowReader(const std::filesystem::path& path, const std::vector<std::string>& columns, ReadOptions options = {},
+                   std::size_t optional_from = std::numeric_limits<std::size_t>::max());
+  NumericRowReader(const csv::CsvText& table, const std::vector<std::string>& columns, ReadOptions options = {},
+                   std::size_t optional_from = std::numeric_limits<std::size_t>::max());
 
   // Next good row's values, in the order of `columns`; false at end of file.
   bool next(std::vector<double>& values);
@@ -49,7 +54,8 @@ class NumericRowReader {
   void refuse_row(std::size_t k, const std::string& reason);
 
  private:
-  void find_columns();
+  void find_columns(std::size_t optional_from);
+  static constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
 
   csv::CsvReader csv_;
   std::vector<std::string> names_;
