@@ -3,8 +3,8 @@
 // (scale, misalignment, g-sensitivity), de-rotate both with their commanded angles (or the
 // calibrated end-point rotations) plus the estimated landing errors, difference them, predict both bias filters every sample and update them only while
 // both sensors are settled, then combine the corrected signals. The two chips sample at instants up
-// to half a period apart: the difference is taken between readings brought to one instant. No heap,
-// no I/O.
+// to a period apart: the difference and the combined output are of readings brought to one
+// instant. No heap, no I/O.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -27,8 +27,8 @@ struct DualImuSampleT {
   // the last ΔT). Used only by filters with temperature coefficients.
   std::array<Scalar, kSensorCount> temp_c{std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
   // Sensor 2's sampling instant minus sensor 1's (t_s is sensor 1's), s: the two chips run on
-  // their own clocks and sample up to half a period apart. 0 where it is not known (a recording
-  // made before it was carried, a board without sensor 2's data-ready line).
+  // their own clocks and sample within a period of each other (the firmware pairs sensor 1 with the
+  // sample sensor 2 takes next). 0 where it is not known (a recording made before it was carried).
   double sensor2_offset_s = 0.0;
 };
 
@@ -112,7 +112,8 @@ class Estimator {
 
   // Each sensor's previous corrected sample, in its own frame, at its own instant: the later of
   // the two sensors of a pair is interpolated back to the earlier one's instant, so that the
-  // difference the filters see is of one instant (EstimatorConfig::align_sample_instants).
+  // difference the filters see and the output are of one instant
+  // (EstimatorConfig::align_sample_instants).
   struct HeldSample {
     bool valid = false;
     double t_s = 0.0;

@@ -32,8 +32,9 @@ struct EstimatorConfig {
   std::array<SensorCalibration, kSensorCount> sensor_calibration{};
   std::uint32_t calibration_id = 0;  // 0: uncalibrated
   // The later sensor of each pair is interpolated back to the earlier one's instant (with
-  // DualImuSample::sensor2_offset_s) before the two are differenced: under vibration and turns,
-  // readings 2.5 ms apart differ by more than the sensors' noise (docs/results.md, flight).
+  // DualImuSample::sensor2_offset_s) before the two are differenced and combined: under turns and
+  // vibration readings milliseconds apart differ by more than the sensors' noise (docs/results.md,
+  // "Sample instants"). The firmware's pairing follows it (SamplePairer).
   bool align_sample_instants = true;
 };
 
