@@ -229,10 +229,13 @@ void Superloop::collect_data_ready_edges(std::size_t sensor) {
   hal::EdgeInput* line = board_.data_ready[sensor];
   if (line == nullptr || sensor == 0) return;
   hal::EdgeEvent event{};
+  const std::uint64_t refused_before = edges_[sensor].off_grid();
   // The kernel keeps 16 events: more than a few periods' worth is never waiting.
   for (std::size_t n = 0; n < DataReadyEdges::kCapacity && line->wait_edge(0, event) == hal::EdgeWait::edge; ++n) {
     edges_[sensor].add(event.timestamp);
   }
+  // Sensor 2's edges off its sample grid are spurious as sensor 1's are (its others are judged in wait_for_data).
+  counters_.data_ready_spurious += static_cast<std::uint32_t>(edges_[sensor].off_grid() - refused_before);
 }
 
 hal::TimeNs Superloop::sample_instant(std::size_t sensor, const drv::ImuSample& sample) {

@@ -112,6 +112,17 @@ TEST(FirmwareFieldFaults, SpuriousDataReadyEdgesAreCountedAndNoSampleIsLost) {
   EXPECT_NEAR(static_cast<double>(o.loop.pairs), static_cast<double>(clean.loop.pairs), 1.0);
 }
 
+// Sensor 2's line times its samples (issue 13): stray edges on it are refused, counted as sensor
+// 1's are, and take no sample's instant.
+TEST(FirmwareFieldFaults, SpuriousEdgesOnSensorTwosLineAreCountedAndNoSampleIsLost) {
+  const Outcome clean = run_with({});
+  const Outcome o = run_with({typical(sim::FaultKind::drdy_spurious, 1)});
+  EXPECT_GT(o.loop.data_ready_spurious, 250U);
+  EXPECT_EQ(clean.loop.data_ready_spurious, 0U);
+  EXPECT_NEAR(static_cast<double>(o.loop.pairs), static_cast<double>(clean.loop.pairs), 1.0);
+  EXPECT_LT(o.longest_gap_s, 0.011);
+}
+
 TEST(FirmwareFieldFaults, ABusHeldLowIsCountedOnBothSensorsAndBothComeBack) {
   const Outcome o = run_with({typical(sim::FaultKind::bus_low)});
   EXPECT_GT(o.imu[0].bus_errors, 0U);

@@ -12,7 +12,7 @@ struct LoopCounters {
   std::uint32_t overruns = 0;             // an iteration ended after the next sample was due
   std::uint32_t data_ready_timeouts = 0;  // no INT edge within three sample periods
   std::uint32_t data_ready_errors = 0;
-  std::uint32_t data_ready_spurious = 0;  // an INT edge off the sample grid: no sample raised it
+  std::uint32_t data_ready_spurious = 0;  // an INT edge off the sample grid (either line): no sample raised it
   std::uint32_t jitter_max_us = 0;        // largest |edge − expected| over the last full second
   std::uint32_t servo_errors = 0;         // servo commands the PWM output did not take
   std::uint32_t pwm_restarts = 0;         // the PCA9685 had lost its configuration and was set up again
