@@ -78,7 +78,10 @@ TEST(MavlinkTlog, TruncatedFinalFrameIsReportedWithItsOffset) {
   for (int i = 0; i < 9; ++i) ASSERT_EQ(reader.next(record), TlogReader::Status::record);
   EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);
   EXPECT_NE(reader.error().find("truncated"), std::string::npos);
-  EXPECT_NE(reader.error().find(std::to_string(last_record_offset)), std::string::npos) << reader.error();
+  // Where the complete records end, as for a torn timestamp (a cut after the timestamp named the
+  // file's end instead, and ToolsPowerCut failed when a kill landed there).
+  EXPECT_NE(reader.error().find("truncated at byte " + std::to_string(last_record_offset) + ":"), std::string::npos)
+      << reader.error();
   EXPECT_NE(reader.error().find(std::to_string(w.frames.back().size() - 5) + " of " +
                                 std::to_string(w.frames.back().size())),
             std::string::npos)
@@ -96,6 +99,25 @@ TEST(MavlinkTlog, TruncatedTimestampIsReported) {
   ASSERT_EQ(reader.next(record), TlogReader::Status::record);
   EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);
   EXPECT_NE(reader.error().find("5 of 8 timestamp bytes"), std::string::npos) << reader.error();
+  const std::size_t last_record_offset = w.log.size() - 8 - w.frames.back().size();
+  EXPECT_NE(reader.error().find("truncated at byte " + std::to_string(last_record_offset) + ":"), std::string::npos)
+      << reader.error();
+}
+
+// Cut just after a whole timestamp, as a kill can land between the two writes of a record.
+TEST(MavlinkTlog, ACutAfterTheTimestampNamesWhereTheCompleteRecordsEnd) {
+  const Written w = write_log(3);
+  const std::size_t last_record_offset = w.log.size() - 8 - w.frames.back().size();
+  const std::string cut = w.log.substr(0, last_record_offset + 8);
+  std::istringstream in(cut, std::ios::binary);
+  TlogReader reader(in);
+  TlogRecord record;
+  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);
+  EXPECT_NE(reader.error().find("truncated at byte " + std::to_string(last_record_offset) + ":"), std::string::npos)
+      << reader.error();
+  EXPECT_NE(reader.error().find("0 of 10 frame header bytes"), std::string::npos) << reader.error();
 }
 
 std::size_t record_offset(const Written& w, std::size_t index) {

@@ -97,8 +97,9 @@ std::string TlogReader::cut_off_message(std::uint64_t record_offset) {
   const std::uint8_t* frame = window_.data() + start_ + stamp;
   const std::size_t frame_bytes = held - stamp;
   const std::size_t header_length = frame_bytes > 0 && frame[0] == magic_v1 ? header_length_v1 : header_length_v2;
-  const std::string where = "tlog truncated at byte " + std::to_string(record_offset + held) +
-                            ": final record (starting at byte " + std::to_string(record_offset) + ") has ";
+  // The byte named is always where the complete records end, whatever part of the torn one is there.
+  const std::string where = "tlog truncated at byte " + std::to_string(record_offset) + ": final record (" +
+                            std::to_string(held) + " bytes, to the end of the file) has ";
   if (frame_bytes < header_length) {
     return where + std::to_string(frame_bytes) + " of " + std::to_string(header_length) + " frame header bytes";
   }
