@@ -89,35 +89,37 @@ TEST(MavlinkTlog, TruncatedFinalFrameIsReportedWithItsOffset) {
   EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);  // stays put
 }
 
-TEST(MavlinkTlog, TruncatedTimestampIsReported) {
+// A three-record log cut `into_last` bytes into its last record: what the reader says of it, and
+// where the complete records end.
+struct CutLog {
+  std::string error;
+  std::size_t complete_end = 0;
+};
+CutLog read_cut_into_last_record(std::size_t into_last) {
   const Written w = write_log(3);
-  const std::string cut = w.log.substr(0, w.log.size() - w.frames.back().size() - 3);
-  std::istringstream in(cut, std::ios::binary);
+  CutLog out;
+  out.complete_end = w.log.size() - 8 - w.frames.back().size();
+  std::istringstream in(w.log.substr(0, out.complete_end + into_last), std::ios::binary);
   TlogReader reader(in);
   TlogRecord record;
-  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
-  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
+  EXPECT_EQ(reader.next(record), TlogReader::Status::record);
+  EXPECT_EQ(reader.next(record), TlogReader::Status::record);
   EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);
-  EXPECT_NE(reader.error().find("5 of 8 timestamp bytes"), std::string::npos) << reader.error();
-  const std::size_t last_record_offset = w.log.size() - 8 - w.frames.back().size();
-  EXPECT_NE(reader.error().find("truncated at byte " + std::to_string(last_record_offset) + ":"), std::string::npos)
-      << reader.error();
+  out.error = reader.error();
+  return out;
+}
+
+TEST(MavlinkTlog, TruncatedTimestampIsReported) {
+  const CutLog cut = read_cut_into_last_record(5);
+  EXPECT_NE(cut.error.find("5 of 8 timestamp bytes"), std::string::npos) << cut.error;
+  EXPECT_NE(cut.error.find("truncated at byte " + std::to_string(cut.complete_end) + ":"), std::string::npos) << cut.error;
 }
 
 // Cut just after a whole timestamp, as a kill can land between the two writes of a record.
 TEST(MavlinkTlog, ACutAfterTheTimestampNamesWhereTheCompleteRecordsEnd) {
-  const Written w = write_log(3);
-  const std::size_t last_record_offset = w.log.size() - 8 - w.frames.back().size();
-  const std::string cut = w.log.substr(0, last_record_offset + 8);
-  std::istringstream in(cut, std::ios::binary);
-  TlogReader reader(in);
-  TlogRecord record;
-  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
-  ASSERT_EQ(reader.next(record), TlogReader::Status::record);
-  EXPECT_EQ(reader.next(record), TlogReader::Status::truncated_record);
-  EXPECT_NE(reader.error().find("truncated at byte " + std::to_string(last_record_offset) + ":"), std::string::npos)
-      << reader.error();
-  EXPECT_NE(reader.error().find("0 of 10 frame header bytes"), std::string::npos) << reader.error();
+  const CutLog cut = read_cut_into_last_record(8);
+  EXPECT_NE(cut.error.find("truncated at byte " + std::to_string(cut.complete_end) + ":"), std::string::npos) << cut.error;
+  EXPECT_NE(cut.error.find("0 of 10 frame header bytes"), std::string::npos) << cut.error;
 }
 
 std::size_t record_offset(const Written& w, std::size_t index) {

@@ -16,7 +16,7 @@ constexpr std::size_t gyro_column(std::size_t sensor, std::size_t axis) { return
 constexpr std::size_t accel_column(std::size_t sensor, std::size_t axis) { return 6 + 6 * sensor + axis; }
 constexpr std::size_t temp_column(std::size_t sensor) { return 15 + sensor; }
 constexpr std::size_t kSensor2OffsetColumn = 17;
-// The two chips' instants are paired within half a period; a second is no offset but damage.
+// The two chips' instants are paired within a period; a second is no offset but damage.
 constexpr double kMaxSensor2OffsetS = 1.0;
 
 std::string seconds_text(double s) {

@@ -10,9 +10,8 @@
 // the history's, to the edges' jitter plus the chips' 0.1 % clock error per period. Edges off it
 // that lie on a grid of their own (a chip restarted, a history that began on a stray) become the
 // new history once two of them agree; a history times nothing until four edges confirm its grid.
-// A record is
-// matched to an edge only when the edges leave no doubt: the newest record to the latest edge
-// before the read began, when no edge came while the chip latched its count (it may or may not
+// A record is matched to an edge only when the edges leave no doubt: the newest record to the
+// latest edge before the read began, when no edge came while the chip latched its count (it may or may not
 // hold that sample) and the next sample cannot yet have been taken (its edge would be missing);
 // an older record to the edge as many places earlier, spaced by as many periods. Otherwise (an
 // edge during the count, a missing edge, a dead line) the caller falls back on the read's
