@@ -179,11 +179,16 @@ void Mpu6050Model::write_user_ctrl(hal::TimeNs t, std::uint8_t value) {
 }
 
 void Mpu6050Model::signal_path_reset(std::uint8_t paths) {
-  if ((paths & bit::GYRO_RESET) != 0) gyro_dlpf_.reset();
+  if ((paths & bit::GYRO_RESET) != 0) {
+    gyro_dlpf_.reset();
+    ideal_gyro_dlpf_.reset();
+  }
   if ((paths & bit::ACCEL_RESET) != 0) {
     accel_dlpf_.reset();
+    ideal_accel_dlpf_.reset();
     accel_subsamples_ = 0;
     accel_sum_.setZero();
+    ideal_accel_sum_.setZero();
   }
   bank_.set(reg::SIGNAL_PATH_RESET, 0);
 }
@@ -204,8 +209,12 @@ void Mpu6050Model::power_on_reset(hal::TimeNs t) {
   pulse_end_ = kNever;
   int_asserted_ = false;
   have_accel_ = false;
+  have_ideal_ = false;
   gyro_dlpf_.reset();
   accel_dlpf_.reset();
+  ideal_gyro_dlpf_.reset();
+  ideal_accel_dlpf_.reset();
+  ideal_output_.reset();
   update_clocking(t);
   drive_pin(t);
 }
@@ -226,6 +235,8 @@ void Mpu6050Model::configure_filters() {
   eight_khz_ = cfg == 0 || cfg == 7;
   gyro_dlpf_.configure(kGyroDlpf[index], internal_rate_hz());
   accel_dlpf_.configure(kAccelDlpf[index], 1000.0 * (1.0 + config_.clock_frequency_error));
+  ideal_gyro_dlpf_.configure(kGyroDlpf[index], internal_rate_hz());
+  ideal_accel_dlpf_.configure(kAccelDlpf[index], 1000.0 * (1.0 + config_.clock_frequency_error));
 }
 
 void Mpu6050Model::update_clocking(hal::TimeNs t) {
@@ -280,7 +291,12 @@ void Mpu6050Model::run_event(hal::TimeNs t) {
 void Mpu6050Model::tick(hal::TimeNs t) {
   const double dt_s = tick_period_ns_ * 1e-9;
   const ImuAnalog analog = source_.sample(config_.sensor, t, dt_s);
+  const std::optional<ImuInput> input = source_.true_input(config_.sensor);
   gyro_radps_ = gyro_dlpf_.step(analog.gyro_radps);
+  if (input) {
+    ideal_.gyro_radps = ideal_gyro_dlpf_.step(input->gyro_radps);
+    ideal_accel_sum_ += input->accel_mps2;
+  }
   // The accelerometer runs at 1 kHz: at 8 kHz the gyro ticks are averaged in eights, which also
   // keeps the white-noise density right for the longer accel interval.
   accel_sum_ += analog.accel_mps2;
@@ -290,7 +306,12 @@ void Mpu6050Model::tick(hal::TimeNs t) {
                                                        : accel_subsamples_ >= accel_ratio;
   if (accel_due) {
     accel_mps2_ = accel_dlpf_.step(accel_sum_ / static_cast<double>(accel_subsamples_));
+    if (input) {
+      ideal_.accel_mps2 = ideal_accel_dlpf_.step(ideal_accel_sum_ / static_cast<double>(accel_subsamples_));
+      have_ideal_ = true;
+    }
     accel_sum_.setZero();
+    ideal_accel_sum_.setZero();
     accel_subsamples_ = 0;
     have_accel_ = true;
   }
@@ -322,6 +343,7 @@ void Mpu6050Model::output_sample(hal::TimeNs t) {
   if (t >= stuck_until_) {
     std::array<std::uint8_t, 14> frame{};
     encode_frame(frame);
+    if (have_ideal_) ideal_output_ = ideal_;
     const bool temp_enabled = (bank_.get(reg::PWR_MGMT_1) & bit::TEMP_DIS) == 0;
     for (std::uint8_t i = 0; i < 14; ++i) {
       const auto r = static_cast<std::uint8_t>(reg::ACCEL_XOUT_H + i);

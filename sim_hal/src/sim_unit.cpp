@@ -93,7 +93,11 @@ SimUnit::SimUnit(const SimUnitConfig& config, std::uint64_t seed)
   }
   bus_.attach(config.pwm_address, pwm_, "PCA9685");
   pwm_.set_output_listener([this](hal::TimeNs t) { forward_servo_pulses(t); });
-  imus_[0]->set_sample_listener([this](hal::TimeNs) { record_truth(); });
+  imus_[0]->set_sample_listener([this](hal::TimeNs t) {
+    record_truth();
+    record_chip_sample(0, t);
+  });
+  imus_[1]->set_sample_listener([this](hal::TimeNs t) { record_chip_sample(1, t); });
   pending_faults_ = config.faults;
   std::stable_sort(pending_faults_.begin(), pending_faults_.end(),
                    [](const Fault& a, const Fault& b) { return a.at < b.at; });
@@ -215,6 +219,13 @@ void SimUnit::record_truth() {
   const TruthSample sample = world_->truth();
   if (truth_sink_) truth_sink_(sample);
   else truth_.push(sample);
+}
+
+void SimUnit::record_chip_sample(std::size_t sensor, hal::TimeNs t) {
+  if (!chip_sample_sink_) return;
+  const std::optional<ImuInput>& ideal = imus_[sensor]->ideal_output();
+  if (!ideal) return;
+  chip_sample_sink_(ChipSampleTruth{static_cast<int>(sensor), hal::to_seconds(t), ideal->gyro_radps, ideal->accel_mps2});
 }
 
 }  // namespace driftless::sim

@@ -361,6 +361,13 @@ ImuAnalog World::sample(int sensor, hal::TimeNs t, double dt_s) {
   return out;
 }
 
+std::optional<ImuInput> World::true_input(int sensor) const {
+  check_index(sensor, "sensor");
+  const auto i = static_cast<std::size_t>(sensor);
+  const TruthSample& truth = instant().truth;
+  return ImuInput{truth.omega_s_radps[i], truth.specific_force_s_mps2[i]};
+}
+
 const SensorErrorParameters& World::error_parameters(int sensor) const {
   check_index(sensor, "sensor");
   return errors_[static_cast<std::size_t>(sensor)].parameters();

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "driftless/hal/i2c_bus.hpp"
 #include "driftless/sim_hal/mpu6050_registers.hpp"
+#include "driftless/sim_hal/scenarios.hpp"
 #include "driftless/sim_hal/sim_unit.hpp"
 #include "imu_setup.hpp"
 
@@ -66,6 +69,57 @@ TEST(SimChipsSimUnit, TruthIsRecordedAtEverySensorOneSample) {
     EXPECT_NEAR(truth[i].t_s - truth[i - 1].t_s, period, 2e-9);
   }
   EXPECT_NEAR(truth.back().specific_force_b_mps2.z(), 9.81, 0.02);
+}
+
+// The ideal chain must be the chip's own signal chain on the true input: with sensor errors off
+// the two agree to the quantization, in flight (turns, airframe vibration at 20–200 Hz, servo
+// moves), at each chip's own sample instants, through a signal-path reset.
+TEST(SimChipsSimUnit, ChipSamplesCarryWhatThePerfectChipWouldHaveReadAtItsOwnInstant) {
+  std::optional<Scenario> flight = make_scenario("flight", UnitPreset::datasheet);
+  ASSERT_TRUE(flight.has_value());
+  SimUnitConfig config = flight->unit;
+  config.world.effects.sensor_errors = false;
+  SimUnit unit(config, 7);
+  std::array<std::vector<ChipSampleTruth>, 2> chip;
+  std::array<std::vector<hal::TimeNs>, 2> instants;
+  unit.set_chip_sample_sink([&](const ChipSampleTruth& c) { chip[static_cast<std::size_t>(c.sensor)].push_back(c); });
+  configure_imu(unit.i2c(), 0x68);
+  configure_imu(unit.i2c(), 0x69);
+  constexpr double kGyroLsbRadps = 1.0 / 131.0 * 0.017453292519943295;
+  constexpr double kAccelLsbMps2 = 9.80665 / 16384.0;
+  hal::EdgeEvent event{};
+  std::array<std::size_t, 2> compared{};
+  std::array<double, 2> largest_change{};
+  for (int i = 0; i < 400; ++i) {
+    if (i == 200) {  // both signal paths restart; the ideal chain must restart with them
+      ASSERT_EQ(hal::write_register(unit.i2c(), 0x69, reg::SIGNAL_PATH_RESET, bit::GYRO_RESET | bit::ACCEL_RESET),
+                hal::I2cStatus::ok);
+    }
+    ASSERT_EQ(unit.data_ready(0).wait_edge(50 * kMs, event), hal::EdgeWait::edge);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const auto v = burst(unit.i2c(), k == 0 ? 0x68 : 0x69);
+      if (chip[k].empty() || chip[k].back().t_s < 0.1) continue;  // past the chips' start-up
+      const ChipSampleTruth& c = chip[k].back();
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(v[static_cast<std::size_t>(a)] * kAccelLsbMps2, c.accel_mps2[a], 0.51 * kAccelLsbMps2) << k << " " << i;
+        EXPECT_NEAR(v[static_cast<std::size_t>(4 + a)] * kGyroLsbRadps, c.gyro_radps[a], 0.51 * kGyroLsbRadps) << k << " " << i;
+      }
+      if (chip[k].size() >= 2) {
+        largest_change[k] = std::max(largest_change[k], (c.gyro_radps - chip[k][chip[k].size() - 2].gyro_radps).norm());
+      }
+      ++compared[k];
+    }
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(compared[k], 300U);
+    EXPECT_GT(largest_change[k], 20 * kGyroLsbRadps) << "the test needs a signal that moves";
+  }
+  // Each chip's samples at its own instants: the two chips' clocks differ.
+  ASSERT_GE(chip[0].size(), 100U);
+  ASSERT_GE(chip[1].size(), 100U);
+  EXPECT_NE(chip[0][50].t_s, chip[1][50].t_s);
+  const double period = 1.0 / unit.imu(1).output_rate_hz();
+  EXPECT_NEAR(chip[1][51].t_s - chip[1][50].t_s, period, 2e-9);
 }
 
 TEST(SimChipsSimUnit, ChipClocksDifferUnlessMadeIdentical) {

@@ -35,9 +35,11 @@ std::string case_title(const CaseSummary& c) {
 
 void method_table(std::string& out, const CaseSummary& c) {
   const MethodSummary& oracle = c.methods[static_cast<std::size_t>(Method::oracle)];
+  const MethodSummary& limit = c.methods[static_cast<std::size_t>(Method::oracle_true_motion)];
   out += "| method | gyro x | gyro y | gyro z | gyro ‖·‖ °/h | × oracle | accel x | accel y | accel z | accel ‖·‖ mg | × oracle | to < 10 °/h median / worst";
-  out += c.fault_at_s ? " | after the step median / worst |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-                      : " |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out += c.fault_at_s ? " | after the step median / worst" : "";
+  out += " | gyro × oracle, true motion | accel × oracle, true motion |\n";
+  out += c.fault_at_s ? "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t m = 0; m < kMethodCount; ++m) {
     const MethodSummary& s = c.methods[m];
     if (!s.present) continue;
@@ -47,7 +49,7 @@ void method_table(std::string& out, const CaseSummary& c) {
                        num(s.accel_mg.rms.z(), 3), num(s.accel_mg.norm(), 3), num(s.accel_mg.norm() / oracle.accel_mg.norm(), 2),
                        time_text(median_time(s.turn_on_s)), time_text(max_time(s.turn_on_s)));
     if (c.fault_at_s) out += fmt::format(" | {} / {}", time_text(median_time(s.recovery_s)), time_text(max_time(s.recovery_s)));
-    out += " |\n";
+    out += fmt::format(" | {} | {} |\n", num(s.gyro_dph.norm() / limit.gyro_dph.norm(), 2), num(s.accel_mg.norm() / limit.accel_mg.norm(), 2));
   }
 }
 
@@ -62,8 +64,9 @@ void long_window_table(std::string& out, const CaseSummary& c) {
                      kLongWindowS, ours.gyro_long_dph.windows / ours.unit_gyro_long_dph.size());
   out += fmt::format("| method | gyro ‖·‖ °/h, {0:.0f} s | worst unit | accel ‖·‖ mg, {0:.0f} s | worst unit |\n", kLongWindowS);
   out += "|---|---|---|---|---|\n";
-  for (const Method m : {Method::ours, Method::oracle}) {
+  for (const Method m : {Method::ours, Method::oracle, Method::oracle_true_motion}) {
     const MethodSummary& s = c.methods[static_cast<std::size_t>(m)];
+    if (!s.present || s.unit_gyro_long_dph.empty()) continue;
     out += fmt::format("| {} | {} | {} | {} | {} |\n", kMethodNames[static_cast<std::size_t>(m)], num(s.gyro_long_dph.norm(), 2),
                        num(worst(s.unit_gyro_long_dph), 2), num(s.accel_long_mg.norm(), 3), num(worst(s.unit_accel_long_mg), 3));
   }
@@ -122,7 +125,11 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
          "misalignment and end-point errors add at that end point; calibrated: the bias after the scale correction; with "
          "landing estimates (calibrated, geometry.landing_sigma_deg > 0), de-rotated with the true angles, since the filter holds each "
          "landing error apart from the biases). "
-         "The oracle knows the true noise parameters, the true angle of every servo move and the unit's true calibration. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
+         "The oracle knows the true noise parameters, the true angle of every servo move and the unit's true calibration, and is fed "
+         "the firmware's samples. The oracle with the true motion is the same estimator fed each chip's own errors (its reading "
+         "less what the chip's filter made of the true input) on top of the true input at sensor 1's true sample instant without "
+         "the airframe vibration: it knows when and what each chip sampled of the motion, which no firmware can, so it is the "
+         "limit the sensors' own errors set. NEES = mean of eᵀP⁻¹e of the 6-state filter after convergence (6 if σ is "
          "honest). Time to < 10 °/h = the start of the first 100 s window (sliding in 10 s steps) after which every window's "
          "gyro residual norm stays below 10 °/h; for a scenario with a fault, measured up to the fault, and again from it.\n";
   if (!h.oracle_fitted.empty()) {
@@ -134,9 +141,11 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
   calibration_table(out, cases);
   for (const CaseSummary& c : cases) {
     out += fmt::format("\n### {}\n\n{:.0f} s per run, seeds {}, converged after {:.0f} s; {} dual samples, {} pairing drops, "
-                       "max sample-truth offset {:.3f} ms; gyro gated {} (recoveries {}), accel gated {} (recoveries {}).\n\n",
+                       "max sample-truth offset {:.3f} ms; gyro gated {} (recoveries {}), accel gated {} (recoveries {}); "
+                       "true-motion oracle: max stream-to-chip offset {:.3f} ms, {} samples without both chip samples.\n\n",
                        case_title(c), c.duration_s, c.seeds.size(), c.converged_after_s, c.pairs, c.pairing_drops,
-                       c.max_truth_offset_ms, c.gyro_rejected, c.gyro_recoveries, c.accel_rejected, c.accel_recoveries);
+                       c.max_truth_offset_ms, c.gyro_rejected, c.gyro_recoveries, c.accel_rejected, c.accel_recoveries,
+                       c.max_chip_offset_ms, c.true_motion_unmatched);
     method_table(out, c);
     long_window_table(out, c);
     bias_table(out, c);
@@ -145,13 +154,16 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
   for (const CaseSummary& c : cases) any_variant = any_variant || c.variant != "none";
   if (any_variant) {
     out += "\n### Error sources, one switched off at a time\n\n| scenario | preset | switched off | driftless gyro ‖·‖ °/h | oracle "
-           "gyro °/h | driftless accel ‖·‖ mg | oracle accel mg | NEES gyro | NEES accel |\n|---|---|---|---|---|---|---|---|---|\n";
+           "gyro °/h | driftless accel ‖·‖ mg | oracle accel mg | NEES gyro | NEES accel | oracle, true motion gyro °/h | accel mg "
+           "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const CaseSummary& c : cases) {
       const auto& ours = c.methods[static_cast<std::size_t>(Method::ours)];
       const auto& oracle = c.methods[static_cast<std::size_t>(Method::oracle)];
-      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", c.scenario, c.preset, c.variant, num(ours.gyro_dph.norm(), 2),
-                         num(oracle.gyro_dph.norm(), 2), num(ours.accel_mg.norm(), 3), num(oracle.accel_mg.norm(), 3),
-                         num(c.bias[0].nees_gyro, 1), num(c.bias[0].nees_accel, 1));
+      const auto& limit = c.methods[static_cast<std::size_t>(Method::oracle_true_motion)];
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", c.scenario, c.preset, c.variant,
+                         num(ours.gyro_dph.norm(), 2), num(oracle.gyro_dph.norm(), 2), num(ours.accel_mg.norm(), 3),
+                         num(oracle.accel_mg.norm(), 3), num(c.bias[0].nees_gyro, 1), num(c.bias[0].nees_accel, 1),
+                         num(limit.gyro_dph.norm(), 2), num(limit.accel_mg.norm(), 3));
     }
   }
   return out;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "driftless/estimator/geometry.hpp"
@@ -40,6 +41,7 @@ using simboard::scored_rate;
 // which the truth shows only settle_s after the command changed.
 struct OracleItem {
   est::DualImuSample input;
+  std::optional<est::DualImuSample> true_motion_input;  // for the true-motion oracle, when both chip samples were found
   std::array<std::size_t, 2> event{};
   sim::TruthSample truth;
 };
@@ -72,12 +74,18 @@ class Scorer final : public fw::SampleObserver {
         result_(result),
         oracle_config_(oracle_estimator_config(spec, config, unit)),
         oracle_(oracle_config_),
+        true_motion_oracle_(oracle_config_),
         baseline_geometry_(config.estimator.geometry),
         filter_bias_truth_(config.estimator, unit) {
     baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
   }
 
   void attach(const fw::Superloop& loop) { loop_ = &loop; }
+  void on_chip_sample(const sim::ChipSampleTruth& c) {
+    std::deque<sim::ChipSampleTruth>& list = chip_samples_[static_cast<std::size_t>(c.sensor)];
+    list.push_back(c);
+    if (list.size() > kChipSamplesKept) list.pop_front();
+  }
   void on_truth(const sim::TruthSample& t) {
     truths_.add(t);
     for (std::size_t k = 0; k < 2; ++k) {
@@ -219,7 +227,45 @@ class Scorer final : public fw::SampleObserver {
       item.event[k] = events_[k].size() - 1;
     }
     item.truth = tr;
+    item.true_motion_input = true_motion_input(s.input, boot_s);
     pending_.push_back(item);
+  }
+
+  const sim::ChipSampleTruth* nearest_chip_sample(std::size_t sensor, double abs_t_s) const {
+    const sim::ChipSampleTruth* best = nullptr;
+    for (const sim::ChipSampleTruth& c : chip_samples_[sensor])
+      if (best == nullptr || std::abs(c.t_s - abs_t_s) < std::abs(best->t_s - abs_t_s)) best = &c;
+    return best;
+  }
+
+  // The stream sample as the true-motion oracle gets it: each sensor's reading less what its chip
+  // made of the true input (C times the chip's ideal output, and the g-sensitivity of the true
+  // force), plus what it would have made of the true input at sensor 1's true instant without
+  // the airframe vibration. What is left in it is the chips' own errors: noise, bias, quantization.
+  std::optional<est::DualImuSample> true_motion_input(const est::DualImuSample& in, double boot_s) {
+    const double abs_t1 = boot_s + in.t_s;
+    std::array<const sim::ChipSampleTruth*, 2> chip{nearest_chip_sample(0, abs_t1),
+                                                    nearest_chip_sample(1, abs_t1 + in.sensor2_offset_s)};
+    const sim::TruthSample* at1 = chip[0] != nullptr ? truths_.nearest(chip[0]->t_s) : nullptr;
+    const bool found = chip[1] != nullptr && at1 != nullptr && std::abs(at1->t_s - chip[0]->t_s) < kSameInstantS &&
+                       std::abs(chip[0]->t_s - abs_t1) < kChipMatchS &&
+                       std::abs(chip[1]->t_s - abs_t1 - in.sensor2_offset_s) < kChipMatchS;
+    if (!found) {
+      ++result_.true_motion_unmatched;
+      return std::nullopt;
+    }
+    result_.max_chip_offset_s = std::max({result_.max_chip_offset_s, std::abs(chip[0]->t_s - abs_t1),
+                                          std::abs(chip[1]->t_s - abs_t1 - in.sensor2_offset_s)});
+    est::DualImuSample out = in;
+    out.t_s = chip[0]->t_s - boot_s;
+    out.sensor2_offset_s = 0.0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const sim::SensorCalibrationTruth& t = unit_.sensor[k];
+      const Eigen::Vector3d force_change = scored_force(*at1, k) - chip[k]->accel_mps2;
+      out.gyro_radps[k] += t.gyro_scale_misalignment * (scored_rate(*at1, k) - chip[k]->gyro_radps) + t.g_sensitivity * force_change;
+      out.accel_mps2[k] += t.accel_scale_misalignment * force_change;
+    }
+    return out;
   }
 
   void drain_oracle(bool flush) {
@@ -237,6 +283,11 @@ class Scorer final : public fw::SampleObserver {
       const est::EstimatorOutput& o = oracle_.step(item.input);
       const sim::TruthSample& tr = item.truth;
       score(Method::oracle, item.input.t_s, o.gyro_radps, o.accel_mps2, scored_rate(tr), scored_force(tr));
+      if (item.true_motion_input) {
+        item.true_motion_input->command_rad = item.input.command_rad;
+        const est::EstimatorOutput& l = true_motion_oracle_.step(*item.true_motion_input);
+        score(Method::oracle_true_motion, item.input.t_s, l.gyro_radps, l.accel_mps2, scored_rate(tr), scored_force(tr));
+      }
       if (o.settled[0] && o.settled[1]) {
         const simboard::FilterBias b =
             simboard::filter_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
@@ -260,6 +311,11 @@ class Scorer final : public fw::SampleObserver {
   const fw::Superloop* loop_ = nullptr;
   est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
+  est::Estimator<double> true_motion_oracle_;
+  static constexpr std::size_t kChipSamplesKept = 64;
+  static constexpr double kChipMatchS = 1e-3;     // the stream's instants are exact to µs; a period is 5 ms
+  static constexpr double kSameInstantS = 1e-7;   // truth is recorded at sensor 1's sample instants
+  std::array<std::deque<sim::ChipSampleTruth>, 2> chip_samples_;
   est::Geometry baseline_geometry_;
   simboard::FilterBiasTruth filter_bias_truth_;  // what the firmware's filters should hold
   TruthHistory truths_;
@@ -285,6 +341,7 @@ RunResult run_case(const RunSpec& spec) {
   const sim::UnitCalibrationTruth unit_truth = sim.unit().calibration_truth();
   Scorer scorer(spec, config, unit_truth, result);
   sim.add_truth_sink([&scorer](const sim::TruthSample& t) { scorer.on_truth(t); });
+  sim.unit().set_chip_sample_sink([&scorer](const sim::ChipSampleTruth& c) { scorer.on_chip_sample(c); });
   fw::Superloop loop(sim.board(), config);
   scorer.attach(loop);
   loop.set_observer(&scorer);

@@ -14,11 +14,16 @@
 
 namespace driftless::bench {
 
-enum class Method { ours, oracle, raw, turn_on, single_imu };
-inline constexpr std::size_t kMethodCount = 5;
-inline constexpr std::array<const char*, kMethodCount> kMethodNames{"driftless", "oracle", "no compensation",
-                                                                    "turn-on calibration", "single IMU, no rotation"};
-inline constexpr std::array<const char*, kMethodCount> kMethodKeys{"driftless", "oracle", "raw", "turn_on", "single_imu"};
+// oracle: the firmware's samples, the truth of everything a calibration and the servo angles hold.
+// oracle_true_motion: the same estimator, fed each chip's own errors on top of the true input at
+// sensor 1's true instant without the airframe vibration; it knows what no firmware can (when and
+// what each chip sampled of the motion), so it is the limit the sensors' errors set.
+enum class Method { ours, oracle, oracle_true_motion, raw, turn_on, single_imu };
+inline constexpr std::size_t kMethodCount = 6;
+inline constexpr std::array<const char*, kMethodCount> kMethodNames{
+    "driftless", "oracle", "oracle, true motion", "no compensation", "turn-on calibration", "single IMU, no rotation"};
+inline constexpr std::array<const char*, kMethodCount> kMethodKeys{"driftless", "oracle", "oracle_true_motion",
+                                                                   "raw",       "turn_on", "single_imu"};
 
 inline constexpr double kBinS = 10.0;         // residual bins; windows are multiples of this
 inline constexpr double kAllanBinS = 0.1;     // bins kept for the Allan deviation
@@ -68,6 +73,10 @@ struct RunResult {
   std::uint64_t pairs = 0;
   std::uint64_t pairing_drops = 0;
   double max_truth_offset_s = 0.0;       // largest time between a sample and its matched truth
+  // The true-motion oracle: the largest time between a stream sample's instant and the chip sample
+  // it was matched with, and the samples it left out because a chip sample was not found near it.
+  double max_chip_offset_s = 0.0;
+  std::uint64_t true_motion_unmatched = 0;
   std::uint64_t unscored_samples = 0;    // samples that came before any truth to score them against
   std::array<double, 3> i2c_bytes_per_sample{};  // IMU 1, IMU 2, PWM chip
   std::array<double, 3> i2c_transactions_per_sample{};

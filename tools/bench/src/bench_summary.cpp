@@ -50,6 +50,8 @@ CaseSummary summarize(std::span<const RunResult> runs) {
     if (!r.spec.single_imu) {
       c.seeds.push_back(r.spec.seed);
       c.max_truth_offset_ms = std::max(c.max_truth_offset_ms, r.max_truth_offset_s * 1e3);
+      c.max_chip_offset_ms = std::max(c.max_chip_offset_ms, r.max_chip_offset_s * 1e3);
+      c.true_motion_unmatched += r.true_motion_unmatched;
       c.pairs += r.pairs;
       c.pairing_drops += r.pairing_drops;
       for (std::size_t d = 0; d < 3; ++d) {

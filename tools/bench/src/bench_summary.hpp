@@ -53,6 +53,8 @@ struct CaseSummary {
   std::array<MethodSummary, kMethodCount> methods;
   std::array<BiasSummary, 2> bias;  // ours, oracle
   double max_truth_offset_ms = 0.0;
+  double max_chip_offset_ms = 0.0;            // the true-motion oracle's stream-to-chip matching
+  std::uint64_t true_motion_unmatched = 0;
   std::uint64_t pairs = 0, pairing_drops = 0;
   std::array<double, 3> i2c_bytes_per_sample{};
   std::array<double, 3> i2c_transactions_per_sample{};

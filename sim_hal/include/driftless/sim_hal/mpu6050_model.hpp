@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "driftless/sim_hal/imu_signal_source.hpp"
@@ -73,6 +74,10 @@ class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {
   std::uint64_t output_samples() const { return output_samples_; }
   std::uint64_t fifo_overflows() const { return fifo_overflows_; }
   const Mpu6050Config& config() const { return config_; }
+  // Ground truth for benchmarks: the source's true input (ImuSignalSource::true_input) through
+  // this chip's own DLPF and decimation, unquantized, as of the sample now in the output registers;
+  // empty when the source does not know it. The chip's reading minus C times this is its errors alone.
+  const std::optional<ImuInput>& ideal_output() const { return ideal_output_; }
 
  private:
   std::uint8_t read_register(std::uint8_t reg, hal::TimeNs t);
@@ -112,10 +117,17 @@ class Mpu6050Model final : public SimI2cDevice, public ClockedDevice {
   int ticks_since_output_ = 0;
   int accel_subsamples_ = 0;
   Eigen::Vector3d accel_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ideal_accel_sum_ = Eigen::Vector3d::Zero();
 
   // Signal chain.
   mpu6050::Dlpf3 gyro_dlpf_;
   mpu6050::Dlpf3 accel_dlpf_;
+  // The same chain on the true input alone (ideal_output()).
+  mpu6050::Dlpf3 ideal_gyro_dlpf_;
+  mpu6050::Dlpf3 ideal_accel_dlpf_;
+  ImuInput ideal_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  bool have_ideal_ = false;
+  std::optional<ImuInput> ideal_output_;
   Eigen::Vector3d gyro_radps_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_mps2_ = Eigen::Vector3d::Zero();
   double temp_c_ = mpu6050::kTempOffsetC;

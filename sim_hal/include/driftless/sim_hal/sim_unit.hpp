@@ -100,6 +100,8 @@ class SimUnit {
   std::vector<TruthSample> drain_truth() { return truth_.drain(); }
   // With a sink set, every truth sample goes to it instead of the ring.
   void set_truth_sink(std::function<void(const TruthSample&)> sink) { truth_sink_ = std::move(sink); }
+  // Each chip's output samples, as each is taken (ChipSampleTruth); nothing is kept without a sink.
+  void set_chip_sample_sink(std::function<void(const ChipSampleTruth&)> sink) { chip_sample_sink_ = std::move(sink); }
   // Adds a fault while running (it must not lie in the past).
   void schedule_fault(const Fault& fault);
   std::size_t faults_applied() const { return faults_applied_; }
@@ -138,6 +140,7 @@ class SimUnit {
   void apply_to(const Fault& fault, std::size_t target, hal::TimeNs t);
   void forward_servo_pulses(hal::TimeNs t);
   void record_truth();
+  void record_chip_sample(std::size_t sensor, hal::TimeNs t);
   static std::array<double, 2> chip_clock_errors(const SimUnitConfig& config, std::uint64_t seed);
 
   SimUnitConfig config_;
@@ -156,6 +159,7 @@ class SimUnit {
   std::array<double, 2> last_pulse_s_ = {-1.0, -1.0};
   TruthRing truth_;
   std::function<void(const TruthSample&)> truth_sink_;
+  std::function<void(const ChipSampleTruth&)> chip_sample_sink_;
 };
 
 }  // namespace driftless::sim

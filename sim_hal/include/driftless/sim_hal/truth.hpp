@@ -41,4 +41,14 @@ struct TruthSample {
   double ambient_temp_c = 0.0;
 };
 
+// One output sample of one chip, at the instant the chip took it: the true input at that sensor
+// through the chip's own DLPF, unquantized (Mpu6050Model::ideal_output). The chip's reading
+// there is C times this plus the chip's errors, nothing else.
+struct ChipSampleTruth {
+  int sensor = 0;  // 0 or 1
+  double t_s = 0.0;
+  Eigen::Vector3d gyro_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
+};
+
 }  // namespace driftless::sim

@@ -44,6 +44,7 @@ class World : public ImuSignalSource {
   // The analogue output of sensor 0 or 1 at `t` (advances the world to `t` first). Throws
   // std::out_of_range for another index, std::invalid_argument for dt_s <= 0.
   ImuAnalog sample(int sensor, hal::TimeNs t, double dt_s) override;
+  std::optional<ImuInput> true_input(int sensor) const override;
 
   hal::TimeNs now() const { return current_.t; }
   const WorldConfig& config() const { return config_; }
