@@ -177,9 +177,10 @@
       <field type="uint32_t" name="servo_errors">Servo commands the PWM output did not take (the PCA9685 not answering, a sysfs PWM write failing); each is tried again.</field>
       <field type="uint32_t" name="pwm_i2c_errors">Failed I2C transfers to the PCA9685.</field>
       <field type="uint32_t" name="pwm_restarts">Times the PCA9685 was found to have lost its configuration (a brown-out) and was set up again.</field>
-      <field type="uint32_t" name="data_ready_timeouts">Times no data-ready edge came within three sample periods (a dead INT line); the unit then reads on its own.</field>
+      <field type="uint32_t" name="data_ready_timeouts">Times no data-ready edge came within three sample periods on either sensor's line (a dead INT line); the unit then reads on its own clock, and times the samples from the reads.</field>
       <field type="uint32_t" name="data_ready_spurious">Data-ready edges off the sample grid, which no sample raised (crosstalk, a loose wire); ignored.</field>
       <field type="uint32_t" name="clock_steps">Times the unit's clock jumped ahead or went back against its sensors' sampling; the stream's time was re-based so that it runs on evenly.</field>
+      <field type="uint32_t[2]" name="samples_timed_by_read">Samples, per sensor, whose instant no data-ready edge gave (an edge while the chip latched its FIFO count, a missing edge, a dead line): timed from the FIFO read alone, up to a period off. A couple of per cent on a healthy line; all of them on a dead one.</field>
     </message>
   </messages>
 </mavlink>

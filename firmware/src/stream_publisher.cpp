@@ -190,6 +190,7 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estima
     m.data_ready_timeouts = counters.data_ready_timeouts;
     m.data_ready_spurious = counters.data_ready_spurious;
     m.clock_steps = counters.clock_steps;
+    for (std::size_t i = 0; i < 2; ++i) m.samples_timed_by_read[i] = static_cast<std::uint32_t>(counters.samples_timed_by_read[i]);  // wraps, as every counter
     m.rx_bad_frames = health.rx_bad_frames;
     m.rx_unknown_messages = health.rx_unknown_messages;
     m.rotation_enabled = health.rotation_enabled ? 1 : 0;

@@ -230,12 +230,24 @@ void Superloop::collect_data_ready_edges(std::size_t sensor) {
   if (line == nullptr || sensor == 0) return;
   hal::EdgeEvent event{};
   const std::uint64_t refused_before = edges_[sensor].off_grid();
+  std::size_t edges = 0;
   // The kernel keeps 16 events: more than a few periods' worth is never waiting.
-  for (std::size_t n = 0; n < DataReadyEdges::kCapacity && line->wait_edge(0, event) == hal::EdgeWait::edge; ++n) {
+  while (edges < DataReadyEdges::kCapacity && line->wait_edge(0, event) == hal::EdgeWait::edge) {
     edges_[sensor].add(event.timestamp);
+    ++edges;
   }
   // Sensor 2's edges off its sample grid are spurious as sensor 1's are (its others are judged in wait_for_data).
   counters_.data_ready_spurious += static_cast<std::uint32_t>(edges_[sensor].off_grid() - refused_before);
+  // A dead line leaves the samples timed by the reads (a couple of per cent of a healthy line's
+  // are too, so that count cannot tell): silence while the chip runs is counted as sensor 1's is,
+  // one timeout per three periods.
+  const hal::TimeNs now = board_.clock->now();
+  if (edges > 0 || imu_[sensor]->state() != drv::Mpu6050State::running || sensor2_line_silent_since_ns_ == 0) {
+    sensor2_line_silent_since_ns_ = now;
+  } else if (now - sensor2_line_silent_since_ns_ >= 3 * period_ns_) {
+    ++counters_.data_ready_timeouts;
+    sensor2_line_silent_since_ns_ = now;
+  }
 }
 
 hal::TimeNs Superloop::sample_instant(std::size_t sensor, const drv::ImuSample& sample) {

@@ -104,6 +104,18 @@ TEST(FirmwareFieldFaults, ADeadDataReadyLineIsCountedAndTheUnitReadsOnItsOwnCloc
   EXPECT_LT(o.longest_gap_s, 0.05);
 }
 
+// Sensor 2's line only times its samples; the loop waits on sensor 1's. Its silence is counted all
+// the same, or a dead line would show nowhere in the stream.
+TEST(FirmwareFieldFaults, ADeadDataReadyLineOnSensorTwoIsCountedAndNoSampleIsLost) {
+  const Outcome clean = run_with({});
+  const Outcome o = run_with({typical(sim::FaultKind::drdy_missing, 1)});
+  EXPECT_GE(o.loop.data_ready_timeouts, 50U);  // 1 s at one per three periods: ~66
+  EXPECT_LE(o.loop.data_ready_timeouts, 70U);
+  EXPECT_GT(o.loop.samples_timed_by_read[1], clean.loop.samples_timed_by_read[1] + 150);
+  EXPECT_NEAR(static_cast<double>(o.loop.pairs), static_cast<double>(clean.loop.pairs), 1.0);
+  EXPECT_LT(o.longest_gap_s, 0.011);
+}
+
 TEST(FirmwareFieldFaults, SpuriousDataReadyEdgesAreCountedAndNoSampleIsLost) {
   const Outcome clean = run_with({});
   const Outcome o = run_with({typical(sim::FaultKind::drdy_spurious)});

@@ -39,7 +39,7 @@ TEST(ToolsRunfiles, HeadersAreExactlyTheSpecifiedColumns) {
   EXPECT_EQ(first_line(dir / "s.csv"),
             "t_s,schedule_state,output_flags,calibration_id,rotation_enabled,servos_held_out,gyro_updates,accel_updates,"
             "gyro_rejected,accel_rejected,pairing_drops,tx_frames_dropped,i2c_errors1,i2c_errors2,sensor_resets1,"
-            "sensor_resets2");
+            "sensor_resets2,data_ready_timeouts,data_ready_spurious,clock_steps,samples_timed_by_read1,samples_timed_by_read2");
   // truth.csv: the 23 columns of old files, then the filters' truth at the end.
   { run::TruthWriter(dir / "t.csv").close(); }
   EXPECT_EQ(first_line(dir / "t.csv"),
@@ -144,6 +144,10 @@ TEST(ToolsRunfiles, RowsReadBackBitExact) {
   m.i2c_errors = {7, 8};
   m.sensor_resets = {1, 0};
   m.tx_frames_dropped = 12;
+  m.data_ready_timeouts = 66;
+  m.data_ready_spurious = 5;
+  m.clock_steps = 2;
+  m.samples_timed_by_read = {4294967295u, 201};
   {
     run::StatusWriter status(dir / "status.csv");
     status.write(run::status_row(m));
@@ -162,6 +166,27 @@ TEST(ToolsRunfiles, RowsReadBackBitExact) {
   EXPECT_EQ(status[0].i2c_errors, (std::array<std::uint32_t, 2>{7, 8}));
   EXPECT_EQ(status[0].sensor_resets, (std::array<std::uint32_t, 2>{1, 0}));
   EXPECT_EQ(status[0].tx_frames_dropped, 12u);
+  EXPECT_EQ(status[0].data_ready_timeouts, 66u);
+  EXPECT_EQ(status[0].data_ready_spurious, 5u);
+  EXPECT_EQ(status[0].clock_steps, 2u);
+  EXPECT_EQ(status[0].samples_timed_by_read, (std::array<std::uint32_t, 2>{4294967295u, 201}));
+}
+
+TEST(ToolsRunfiles, AStatusFileFromBeforeTheDataReadyColumnsReadsThemAsZero) {
+  const fs::path dir = scratch_dir();
+  {
+    std::ofstream out(dir / "status.csv");
+    out << "t_s,schedule_state,output_flags,calibration_id,rotation_enabled,servos_held_out,gyro_updates,accel_updates,"
+           "gyro_rejected,accel_rejected,pairing_drops,tx_frames_dropped,i2c_errors1,i2c_errors2,sensor_resets1,"
+           "sensor_resets2\n"
+           "1,2,7,0,1,0,100,90,1,0,0,0,3,0,0,1\n";
+  }
+  const auto status = run::read_status_file(dir / "status.csv");
+  ASSERT_EQ(status.size(), 1u);
+  EXPECT_EQ(status[0].i2c_errors[0], 3u);
+  EXPECT_EQ(status[0].sensor_resets[1], 1u);
+  EXPECT_EQ(status[0].data_ready_timeouts, 0u);
+  EXPECT_EQ(status[0].samples_timed_by_read, (std::array<std::uint32_t, 2>{0, 0}));
 }
 
 class CollectingSink final : public run::RowSink {

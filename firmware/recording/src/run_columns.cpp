@@ -55,7 +55,9 @@ const std::vector<std::string>& status_columns() {
   static const std::vector<std::string> columns{
       "t_s",           "schedule_state", "output_flags",  "calibration_id", "rotation_enabled", "servos_held_out",
       "gyro_updates",  "accel_updates",  "gyro_rejected", "accel_rejected", "pairing_drops",    "tx_frames_dropped",
-      "i2c_errors1",   "i2c_errors2",    "sensor_resets1", "sensor_resets2"};
+      "i2c_errors1",   "i2c_errors2",    "sensor_resets1", "sensor_resets2",
+      // Added later; readers take them as optional from here (kStatusOptionalFrom).
+      "data_ready_timeouts", "data_ready_spurious", "clock_steps", "samples_timed_by_read1", "samples_timed_by_read2"};
   return columns;
 }
 

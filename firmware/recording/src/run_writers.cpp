@@ -61,7 +61,9 @@ void StatusWriter::write(const StatusRow& row) {
         static_cast<long long>(row.accel_rejected_updates), static_cast<long long>(row.pairing_drops),
         static_cast<long long>(row.tx_frames_dropped), static_cast<long long>(row.i2c_errors[0]),
         static_cast<long long>(row.i2c_errors[1]), static_cast<long long>(row.sensor_resets[0]),
-        static_cast<long long>(row.sensor_resets[1])}) {
+        static_cast<long long>(row.sensor_resets[1]), static_cast<long long>(row.data_ready_timeouts),
+        static_cast<long long>(row.data_ready_spurious), static_cast<long long>(row.clock_steps),
+        static_cast<long long>(row.samples_timed_by_read[0]), static_cast<long long>(row.samples_timed_by_read[1])}) {
     cells.emplace_back(whole);
   }
   csv_.write_row(cells);

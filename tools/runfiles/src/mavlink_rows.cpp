@@ -32,6 +32,10 @@ StatusRow status_row(const mav::msg::DriftlessStatus& m) {
   row.tx_frames_dropped = m.tx_frames_dropped;
   row.i2c_errors = m.i2c_errors;
   row.sensor_resets = m.sensor_resets;
+  row.data_ready_timeouts = m.data_ready_timeouts;
+  row.data_ready_spurious = m.data_ready_spurious;
+  row.clock_steps = m.clock_steps;
+  row.samples_timed_by_read = m.samples_timed_by_read;
   return row;
 }
 

@@ -79,6 +79,7 @@ void NumericRowReader::count_skipped(const csv::CsvError& e) {
 }
 
 long long NumericRowReader::whole_number(std::size_t k, long long max) const {
+  if (index_[k] == kAbsent) return 0;  // an optional column the file does not have
   const double value = csv_.number(index_[k]);
   if (!(value >= 0.0) || value > static_cast<double>(max) || std::floor(value) != value) {
     throw csv::CsvError(csv_.file_name(), csv_.line_number(), index_[k] + 1, names_[k],
@@ -152,7 +153,7 @@ std::vector<BiasRow> read_bias_file(const std::filesystem::path& path, std::vect
 }
 
 std::vector<StatusRow> read_status_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
-  NumericRowReader reader(path, status_columns());
+  NumericRowReader reader(path, status_columns(), {}, kStatusOptionalFrom);
   std::vector<double> v;
   std::vector<StatusRow> rows;
   constexpr long long kU32 = 0xFFFFFFFFLL;
@@ -167,7 +168,9 @@ std::vector<StatusRow> read_status_file(const std::filesystem::path& path, std::
     std::size_t k = 6;
     for (std::uint32_t* counter : {&row.gyro_updates, &row.accel_updates, &row.gyro_rejected_updates,
                                    &row.accel_rejected_updates, &row.pairing_drops, &row.tx_frames_dropped,
-                                   &row.i2c_errors[0], &row.i2c_errors[1], &row.sensor_resets[0], &row.sensor_resets[1]}) {
+                                   &row.i2c_errors[0], &row.i2c_errors[1], &row.sensor_resets[0], &row.sensor_resets[1],
+                                   &row.data_ready_timeouts, &row.data_ready_spurious, &row.clock_steps,
+                                   &row.samples_timed_by_read[0], &row.samples_timed_by_read[1]}) {
       *counter = static_cast<std::uint32_t>(reader.whole_number(k++, kU32));
     }
     rows.push_back(row);

@@ -10,7 +10,8 @@ struct LoopCounters {
   std::uint64_t iterations = 0;
   std::uint64_t pairs = 0;                // dual samples through the estimator
   std::uint32_t overruns = 0;             // an iteration ended after the next sample was due
-  std::uint32_t data_ready_timeouts = 0;  // no INT edge within three sample periods
+  // No INT edge within three sample periods: sensor 1's line in the wait, sensor 2's while it is read.
+  std::uint32_t data_ready_timeouts = 0;
   std::uint32_t data_ready_errors = 0;
   std::uint32_t data_ready_spurious = 0;  // an INT edge off the sample grid (either line): no sample raised it
   std::uint32_t jitter_max_us = 0;        // largest |edge − expected| over the last full second

@@ -124,6 +124,8 @@ class Superloop final : public CommandTarget {
   hal::TimeNs next_poll_ns_ = 0;
   hal::TimeNs expected_edge_ns_ = 0;
   hal::TimeNs last_grid_edge_ns_ = 0;
+  // Since when sensor 2's line has been silent while its sensor ran (0: not yet read).
+  hal::TimeNs sensor2_line_silent_since_ns_ = 0;
   hal::TimeNs next_pwm_check_ns_ = 0;
   std::uint32_t servo_errors_checked_ = 0;
   hal::TimeNs jitter_window_end_ns_ = 0;

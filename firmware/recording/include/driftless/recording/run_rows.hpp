@@ -58,6 +58,11 @@ struct StatusRow {
   std::uint32_t tx_frames_dropped = 0;
   std::array<std::uint32_t, 2> i2c_errors{};
   std::array<std::uint32_t, 2> sensor_resets{};
+  // Columns added later (0 when reading a file from before them).
+  std::uint32_t data_ready_timeouts = 0;
+  std::uint32_t data_ready_spurious = 0;
+  std::uint32_t clock_steps = 0;
+  std::array<std::uint32_t, 2> samples_timed_by_read{};
 };
 
 // The sensor that alone delivered this sample (the other's fields are NaN), or -1 for both.
@@ -87,6 +92,8 @@ const std::vector<std::string>& bias_columns();
 const std::vector<std::string>& raw_columns();
 const std::vector<std::string>& truth_columns();
 const std::vector<std::string>& status_columns();
+// status.csv files from before data_ready_timeouts have the columns up to here only.
+inline constexpr std::size_t kStatusOptionalFrom = 16;
 // The last columns of truth.csv, TruthRow's filter_* fields; readers take files without them.
 const std::vector<std::string>& truth_filter_bias_columns();
 

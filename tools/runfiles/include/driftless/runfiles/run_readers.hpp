@@ -46,7 +46,7 @@ class NumericRowReader {
   [[nodiscard]] const SkippedRows& skipped() const { return skipped_; }
   [[nodiscard]] const std::string& file_name() const { return csv_.file_name(); }
 
-  // Reads the cell of `columns[k]` in the current row as a whole number in [0, max].
+  // Reads the cell of `columns[k]` in the current row as a whole number in [0, max] (0 for an absent optional column).
   [[nodiscard]] long long whole_number(std::size_t k, long long max) const;
 
   // The current row is wrong in `columns[k]` for a reason only the caller sees (e.g. time going
