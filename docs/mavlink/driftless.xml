@@ -81,6 +81,9 @@
       <entry value="256" name="DRIFTLESS_OUTPUT_FLAGS_SERVO_FAULT">
         <description>A servo turned without a command, or came to rest far from its command: its sensor is left out of the output and the filters until it is seen at rest in place again (its sensorN_used bit is clear).</description>
       </entry>
+      <entry value="512" name="DRIFTLESS_OUTPUT_FLAGS_BIAS_STEP">
+        <description>A bias filter's innovations carry a lasting mean (their whitened exponentially weighted mean over 2 s is beyond chi-square 50): a bias stepped, e.g. after a shock. At the alarm the filter widens its bias sigma by about the step (step_detector.widen, and filter_recovered is set) and re-acquires it within seconds; until the flag clears the output's bias error may be larger than its sigma says.</description>
+      </entry>
     </enum>
     <enum name="DRIFTLESS_SCHEDULE_STATE">
       <description>The four-state rotation schedule (theta1, theta2); the schedule runs 0, 1, 2, 3, 0, ...</description>

@@ -3,6 +3,11 @@
 #include <algorithm>
 
 namespace driftless::est {
+namespace {
+// How long, in the detector's time constants, it waits after the gate's recovery: long enough for
+// the servo watch to hold out a servo that came to rest far off (it takes up to 10 s).
+constexpr double kStepHoldOffTimeConstants = 5.0;
+}  // namespace
 
 template <typename Scalar>
 Estimator<Scalar>::Estimator(const EstimatorConfig& config)
@@ -12,7 +17,10 @@ Estimator<Scalar>::Estimator(const EstimatorConfig& config)
       settle_(config.schedule.settle_s),
       gyro_(config.gyro, nominal_dt_s_),
       accel_(config.accel, nominal_dt_s_, landing_sigma_in_use(config)),
-      watch_(config.geometry, config.sample_rate_hz) {}
+      watch_(config.geometry, config.sample_rate_hz),
+      step_detection_(config.calibration_id != 0 || config.step_detector.run_uncalibrated),
+      gyro_step_(config.step_detector),
+      accel_step_(config.step_detector) {}
 
 template <typename Scalar>
 void Estimator<Scalar>::follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad) {
@@ -97,11 +105,32 @@ void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Sca
 }
 
 template <typename Scalar>
+bool Estimator<Scalar>::look_for_step(StepDetector& detector, const BiasUpdate& update, BiasFilter<Scalar>& filter) {
+  // Only steps below the gate. A rejected innovation (a servo far off its command, an outlier) is
+  // the gate's and the servo watch's to judge, and so is what follows the gate's own recovery:
+  // fed those, the detector widened the filter again while a servo 10° short was still in the
+  // difference, and the filter took the tilt as bias before the watch held the sensor out
+  // (FirmwareServoFault.AServoThatStopsShortIsFoundAndHeldOutOfTheOutput: 9 mg).
+  if (!step_detection_) return false;
+  if (update.recovered) detector.hold_off(kStepHoldOffTimeConstants * config_.step_detector.time_constant_s);
+  if (!update.accepted) return detector.on();
+  const std::uint32_t alarms_before = detector.detections();
+  const bool on = detector.update(Vec3T<double>(update.whitened.data()), Vec3T<double>(update.innovation.data()), nominal_dt_s_);
+  if (config_.step_detector.widen && detector.detections() != alarms_before) {
+    filter.widen_biases(static_cast<Scalar>(config_.step_detector.widen_factor * detector.innovation_mean().norm()));
+    out_.flags |= output_flags::filter_recovered;
+  }
+  return on;
+}
+
+template <typename Scalar>
 void Estimator<Scalar>::reset() {
   gyro_.reset();
   accel_.reset();
   settle_.reset();
   watch_.reset();
+  gyro_step_.reset();
+  accel_step_.reset();
   has_previous_ = false;
   for (HeldSample& h : held_) h.valid = false;
 }
@@ -214,6 +243,9 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     if (!g.accepted) out_.flags |= output_flags::gyro_rejected;
     if (!a.accepted) out_.flags |= output_flags::accel_rejected;
     if (g.recovered || a.recovered) out_.flags |= output_flags::filter_recovered;
+    const bool gyro_step = look_for_step(gyro_step_, g, gyro_);
+    const bool accel_step = look_for_step(accel_step_, a, accel_);
+    if (gyro_step || accel_step) out_.flags |= output_flags::bias_step;
   }
   for (std::size_t k = 0; k < kSensorCount; ++k) hold(k, sensor_t_s[k], sample.command_rad[k], corrected[k]);
 

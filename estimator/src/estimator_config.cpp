@@ -105,6 +105,13 @@ int observability_rank(const Geometry& geometry, double amplitude_rad) {
 std::vector<ConfigError> validate(const EstimatorConfig& c) {
   std::vector<ConfigError> errors;
   if (!positive_finite(c.sample_rate_hz)) errors.push_back({"sample_rate_hz", "must be a positive rate in Hz"});
+  // A time constant of a sample or less is no mean; beyond an hour a step would be flagged never.
+  if (!within(c.step_detector.time_constant_s, 0.05, 3600.0))
+    errors.push_back({"step_detector.time_constant_s", "must be from 0.05 to 3600 s"});
+  if (!within(c.step_detector.threshold, 1.0, 1e6))
+    errors.push_back({"step_detector.threshold", "must be a chi-square value from 1 to 1e6"});
+  if (!within(c.step_detector.widen_factor, 0.0, 100.0))
+    errors.push_back({"step_detector.widen_factor", "must be from 0 to 100"});
 
   bool axes_ok = true;
   for (std::size_t i = 0; i < kSensorCount; ++i) {

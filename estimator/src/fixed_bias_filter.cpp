@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace driftless::est {
 
@@ -109,15 +110,18 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
   const Eigen::LLT<Mat3> s_llt(s);
   BiasUpdate result;
   result.nis = static_cast<double>(innovation.dot(s_llt.solve(innovation)));
+  for (int i = 0; i < 3; ++i) result.innovation[static_cast<std::size_t>(i)] = static_cast<double>(innovation[i]);
+  if (s_llt.info() == Eigen::Success) {
+    const Vec3 whitened = s_llt.matrixL().solve(innovation);
+    for (int i = 0; i < 3; ++i) result.whitened[static_cast<std::size_t>(i)] = static_cast<double>(whitened[i]);
+  } else {
+    result.whitened.fill(std::numeric_limits<double>::quiet_NaN());
+  }
 
   if (s_llt.info() != Eigen::Success || !(result.nis <= config_.gate_chi2)) {
     ++rejected_;
     if (++consecutive_rejections_ >= config_.max_consecutive_rejections) {
-      // A shock steps the biases, not the temperature coefficients: only b is widened.
-      const auto widen = static_cast<Scalar>(config_.recovery_sigma * config_.recovery_sigma);
-      p_.diagonal().template segment<6>(kBiasOffset).array() += widen;
-      consecutive_rejections_ = 0;
-      ++recoveries_;
+      widen_biases(static_cast<Scalar>(config_.recovery_sigma));
       result.recovered = true;
     }
     return result;
@@ -139,6 +143,13 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
   consecutive_rejections_ = 0;
   result.accepted = true;
   return result;
+}
+
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::widen_biases(Scalar sigma) {
+  p_.diagonal().template segment<6>(kBiasOffset).array() += sigma * sigma;
+  consecutive_rejections_ = 0;
+  ++recoveries_;
 }
 
 template <typename Scalar, bool T, bool L>

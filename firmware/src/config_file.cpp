@@ -71,6 +71,13 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     e.schedule.amplitude_rad = amplitude_deg * std::numbers::pi / 180.0;
   });
   section("gyro", [&](TableReader& r) { read_filter(r, e.gyro); });
+  section("step_detector", [&](TableReader& r) {
+    r.number("time_constant_s", e.step_detector.time_constant_s);
+    r.number("threshold", e.step_detector.threshold);
+    r.boolean("widen", e.step_detector.widen);
+    r.number("widen_factor", e.step_detector.widen_factor);
+    r.boolean("run_uncalibrated", e.step_detector.run_uncalibrated);
+  });
   section("accel", [&](TableReader& r) { read_filter(r, e.accel); });
   section("imu", [&](TableReader& r) {
     r.integer("address1", c.imu.address[0], 0x68, 0x69);

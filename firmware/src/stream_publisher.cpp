@@ -28,6 +28,7 @@ static_assert(est::output_flags::degraded == static_cast<unsigned>(mav::Driftles
 static_assert(est::output_flags::timing_anomaly == static_cast<unsigned>(mav::DriftlessOutputFlags::timing_anomaly));
 static_assert(est::output_flags::filter_recovered == static_cast<unsigned>(mav::DriftlessOutputFlags::filter_recovered));
 static_assert(est::output_flags::servo_fault == static_cast<unsigned>(mav::DriftlessOutputFlags::servo_fault));
+static_assert(est::output_flags::bias_step == static_cast<unsigned>(mav::DriftlessOutputFlags::bias_step));
 
 // The mean of the sensors' fresh temperatures; without any, the field is not marked updated.
 void set_temperature(mav::msg::HighresImu& m, const StreamSample& sample) {

@@ -30,6 +30,11 @@ EstimatorConfig at_bounds(bool largest) {
   };
   set(c.gyro, 2000.0 * std::acos(-1.0) / 180.0);
   set(c.accel, 16.0 * 9.80665);
+  // The step detector at its most eager: it alarms and widens as often as it can.
+  c.step_detector.time_constant_s = largest ? 0.05 : 3600.0;
+  c.step_detector.threshold = largest ? 1.0 : 1e6;
+  c.step_detector.widen_factor = largest ? 100.0 : 0.0;
+  c.step_detector.run_uncalibrated = true;
   return c;
 }
 

@@ -131,6 +131,12 @@ TEST(EstimatorTemperatureCoefficient, RampRecoversCoefficientsWithin3SigmaAndCor
 TEST(EstimatorTemperatureCoefficient, WithoutTheStatesTheBiasLagsTheRamp) {
   SyntheticUnit with_unit = warming_unit(5e-3, 2e-2);
   SyntheticUnit without_unit = warming_unit(0.0, 0.0);
+  // The lag is a lasting innovation mean: the step detector sees it and, left to widen, would hide
+  // the lag this test measures. It only flags here.
+  for (SyntheticUnit* u : {&with_unit, &without_unit}) {
+    u->config.step_detector.widen = false;
+    u->config.step_detector.run_uncalibrated = true;  // the synthetic unit has no scale errors
+  }
   Estimator<double> with(with_unit.config);
   Estimator<double> without(without_unit.config);
   const RampResult on = run_ramp(with_unit, with);
@@ -146,6 +152,8 @@ TEST(EstimatorTemperatureCoefficient, WithoutTheStatesTheBiasLagsTheRamp) {
   EXPECT_GT(worst_off_in_sigma, 10.0);  // and its σ does not own up to it
   EXPECT_LT(worst_on, 0.1 * worst_off);
   EXPECT_GT(off.mean_nees, 10.0 * 6.0);
+  EXPECT_GT(without.gyro_step_detector().detections(), 0u);
+  EXPECT_EQ(with.gyro_step_detector().detections(), 0u);
 }
 
 TEST(EstimatorTemperatureCoefficient, FloatBuildTracksTheRampToo) {

@@ -33,6 +33,11 @@ TEST(FirmwareConfigFile, ShippedFileLoadsAndMatchesTheCodeDefaults) {
   EXPECT_EQ(c.estimator.geometry.axis[0], defaults.estimator.geometry.axis[0]);
   EXPECT_EQ(c.estimator.geometry.axis[1], defaults.estimator.geometry.axis[1]);
   EXPECT_NEAR(c.estimator.geometry.landing_sigma_rad, defaults.estimator.geometry.landing_sigma_rad, 1e-15);
+  EXPECT_EQ(c.estimator.step_detector.time_constant_s, defaults.estimator.step_detector.time_constant_s);
+  EXPECT_EQ(c.estimator.step_detector.threshold, defaults.estimator.step_detector.threshold);
+  EXPECT_EQ(c.estimator.step_detector.widen, defaults.estimator.step_detector.widen);
+  EXPECT_EQ(c.estimator.step_detector.widen_factor, defaults.estimator.step_detector.widen_factor);
+  EXPECT_EQ(c.estimator.step_detector.run_uncalibrated, defaults.estimator.step_detector.run_uncalibrated);
   EXPECT_EQ(c.imu.address, defaults.imu.address);
   EXPECT_EQ(c.imu.dlpf_cfg, defaults.imu.dlpf_cfg);
   EXPECT_EQ(c.servo.channel, defaults.servo.channel);
@@ -109,6 +114,17 @@ TEST(FirmwareConfigFile, AmplitudeIsReadInDegrees) {
   const ConfigLoad load = load_config_text("[schedule]\namplitude_deg = 45\n", "a.toml");
   ASSERT_TRUE(load.config.has_value());
   EXPECT_NEAR(load.config->estimator.schedule.amplitude_rad, 0.7853981633974483, 1e-15);
+}
+
+TEST(FirmwareConfigFile, TheStepDetectorIsReadAndAnImpossibleThresholdNamed) {
+  const ConfigLoad load = load_config_text("[step_detector]\nthreshold = 50\nwiden = false\n", "s.toml");
+  ASSERT_TRUE(load.config.has_value());
+  EXPECT_EQ(load.config->estimator.step_detector.threshold, 50.0);
+  EXPECT_FALSE(load.config->estimator.step_detector.widen);
+  const ConfigLoad bad = load_config_text("[step_detector]\nthreshold = 0.5\n", "s.toml");
+  EXPECT_FALSE(bad.config.has_value());
+  ASSERT_FALSE(bad.issues.empty());
+  EXPECT_NE(format_issue(bad.issues.front()).find("threshold"), std::string::npos) << format_issue(bad.issues.front());
 }
 
 TEST(FirmwareConfigFile, LandingSigmaIsReadInDegreesAndZeroTurnsItOff) {

@@ -31,16 +31,17 @@ TEST(ToolsRecvStatusLine, ShowsUnitTimeFlagsCalibrationAndSigma) {
   ASSERT_FALSE(s.status.empty());
   EXPECT_NE(healthy.find(s.status.back().calibration_id == 0 ? "uncalibrated" : "cal "), std::string::npos) << healthy;
 
-  // A degraded, servo-faulted unit with a calibration: said by name.
+  // A degraded, servo-faulted, shocked unit with a calibration: said by name.
   mav::msg::DriftlessStatus status = s.status.back();
-  status.output_flags = est::output_flags::degraded | est::output_flags::servo_fault | est::output_flags::sensor1_used;
+  status.output_flags = est::output_flags::degraded | est::output_flags::servo_fault | est::output_flags::sensor1_used |
+                        est::output_flags::bias_step;
   status.calibration_id = 0x1a2b3c4d;
   mav::Encoder encoder(1, 1);
   std::array<std::uint8_t, mav::max_frame_length_v2> buffer{};
   const std::size_t n = encoder.encode(status, buffer);
   parser.feed(std::span<const std::uint8_t>(buffer.data(), n), [&](const mav::Frame& f) { rows.on_frame(f); });
   const std::string faulted = recv::status_text(200.0, parser.stats(), rows);
-  EXPECT_NE(faulted.find("flags DEGRADED,SERVO-FAULT"), std::string::npos) << faulted;
+  EXPECT_NE(faulted.find("flags DEGRADED,SERVO-FAULT,BIAS-STEP"), std::string::npos) << faulted;
   EXPECT_NE(faulted.find("cal 1a2b3c4d"), std::string::npos) << faulted;
 }
 

@@ -146,6 +146,14 @@ std::string markdown_report(const ReportHeader& h, std::span<const CaseSummary> 
                        case_title(c), c.duration_s, c.seeds.size(), c.converged_after_s, c.pairs, c.pairing_drops,
                        c.max_truth_offset_ms, c.gyro_rejected, c.gyro_recoveries, c.accel_rejected, c.accel_recoveries,
                        c.max_chip_offset_ms, c.true_motion_unmatched);
+    out += fmt::format("Bias-step alarms (output flag bias_step): {} {}", c.step_alarms_before_fault,
+                       c.fault_at_s ? "before the fault" : "in all");
+    if (c.fault_at_s) {
+      const auto seconds = [](const std::optional<double>& t) { return t ? fmt::format("{:.2f} s", *t) : std::string("never"); };
+      out += fmt::format(", {} from it; first after the fault median / worst {} / {}", c.step_alarms_after_fault,
+                         seconds(median_time(c.step_alarm_delay_s)), seconds(max_time(c.step_alarm_delay_s)));
+    }
+    out += ".\n\n";
     method_table(out, c);
     long_window_table(out, c);
     bias_table(out, c);

@@ -111,6 +111,7 @@ class Scorer final : public fw::SampleObserver {
       return;
     }
     score(Method::ours, t, out.gyro_radps, out.accel_mps2, scored_rate(tr), scored_force(tr));
+    count_step_alarm(t, (out.flags & est::output_flags::bias_step) != 0);
     if (out.settled[0] && out.settled[1]) {
       const simboard::FilterBias b = filter_bias_truth_.at(tr, {s.input.command_rad[0], s.input.command_rad[1]});
       score_bias(0, t, loop_->estimator(), b.gyro.data(), b.accel.data());
@@ -129,6 +130,18 @@ class Scorer final : public fw::SampleObserver {
     const sim::TruthSample* t = truths_.nearest(abs_t);
     if (t != nullptr) result_.max_truth_offset_s = std::max(result_.max_truth_offset_s, std::abs(t->t_s - abs_t));
     return t;
+  }
+
+  void count_step_alarm(double t, bool on) {
+    if (on && !step_flag_on_) {
+      if (result_.fault_at_s && t >= *result_.fault_at_s) {
+        ++result_.step_alarms_after_fault;
+        if (!result_.step_alarm_delay_s) result_.step_alarm_delay_s = t - *result_.fault_at_s;
+      } else {
+        ++result_.step_alarms_before_fault;
+      }
+    }
+    step_flag_on_ = on;
   }
 
   void score(Method m, double t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& omega,
@@ -316,6 +329,7 @@ class Scorer final : public fw::SampleObserver {
   static constexpr double kChipMatchS = 1e-3;     // the stream's instants are exact to µs; a period is 5 ms
   static constexpr double kSameInstantS = 1e-7;   // truth is recorded at sensor 1's sample instants
   std::array<std::deque<sim::ChipSampleTruth>, 2> chip_samples_;
+  bool step_flag_on_ = false;
   est::Geometry baseline_geometry_;
   simboard::FilterBiasTruth filter_bias_truth_;  // what the firmware's filters should hold
   TruthHistory truths_;

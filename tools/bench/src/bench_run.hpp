@@ -76,6 +76,11 @@ struct RunResult {
   // The true-motion oracle: the largest time between a stream sample's instant and the chip sample
   // it was matched with, and the samples it left out because a chip sample was not found near it.
   double max_chip_offset_s = 0.0;
+  // Times the firmware's output flag bias_step came on, before the fault (or in a run without
+  // one: false alarms) and from it; the delay from the fault to the first alarm after it.
+  std::uint32_t step_alarms_before_fault = 0;
+  std::uint32_t step_alarms_after_fault = 0;
+  std::optional<double> step_alarm_delay_s;
   std::uint64_t true_motion_unmatched = 0;
   std::uint64_t unscored_samples = 0;    // samples that came before any truth to score them against
   std::array<double, 3> i2c_bytes_per_sample{};  // IMU 1, IMU 2, PWM chip

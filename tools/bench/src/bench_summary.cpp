@@ -52,6 +52,9 @@ CaseSummary summarize(std::span<const RunResult> runs) {
       c.max_truth_offset_ms = std::max(c.max_truth_offset_ms, r.max_truth_offset_s * 1e3);
       c.max_chip_offset_ms = std::max(c.max_chip_offset_ms, r.max_chip_offset_s * 1e3);
       c.true_motion_unmatched += r.true_motion_unmatched;
+      c.step_alarms_before_fault += r.step_alarms_before_fault;
+      c.step_alarms_after_fault += r.step_alarms_after_fault;
+      if (r.fault_at_s) c.step_alarm_delay_s.push_back(r.step_alarm_delay_s);
       c.pairs += r.pairs;
       c.pairing_drops += r.pairing_drops;
       for (std::size_t d = 0; d < 3; ++d) {

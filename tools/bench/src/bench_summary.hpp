@@ -55,6 +55,8 @@ struct CaseSummary {
   double max_truth_offset_ms = 0.0;
   double max_chip_offset_ms = 0.0;            // the true-motion oracle's stream-to-chip matching
   std::uint64_t true_motion_unmatched = 0;
+  std::uint64_t step_alarms_before_fault = 0, step_alarms_after_fault = 0;
+  std::vector<std::optional<double>> step_alarm_delay_s;  // per run with a fault
   std::uint64_t pairs = 0, pairing_drops = 0;
   std::array<double, 3> i2c_bytes_per_sample{};
   std::array<double, 3> i2c_transactions_per_sample{};

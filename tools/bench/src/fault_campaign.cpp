@@ -23,7 +23,8 @@ namespace {
 constexpr double kRunAfterFaultS = 600.0;
 constexpr double kCleanForS = 10.0;
 constexpr std::uint16_t kAbnormalFlags = est::output_flags::degraded | est::output_flags::timing_anomaly |
-                                         est::output_flags::filter_recovered | est::output_flags::servo_fault;
+                                         est::output_flags::filter_recovered | est::output_flags::servo_fault |
+                                         est::output_flags::bias_step;
 
 // The campaign's kinds: the simulator's (sim::kAllFaultKinds) but bus_hang, which blocks real time
 // and ends the program by design (docs/reliability.md, Watchdog), and the sensor kinds on both
@@ -223,7 +224,7 @@ std::string fault_campaign_markdown(const FaultCampaignSettings& s, const std::v
       "Lab scenario, datasheet sensors, each unit calibrated from a rig run of its own (firmware defaults otherwise), "
       "{} seeds per kind; each fault at a random "
       "moment 240–480 s into the run, on sensor or servo 1 or 2 at random; the run goes on 600 s after it. "
-      "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered), HEARTBEAT critical, or "
+      "Detected: the first output flag (degraded, servo fault, timing anomaly, filter recovered, bias step), HEARTBEAT critical, or "
       "DRIFTLESS_STATUS health counter (I2C errors of the sensors or the PCA9685, resets, FIFO overflows or flushes, "
       "freezes, pairing losses, servo watch, servo commands not taken, PCA9685 set up again, data-ready timeouts or "
       "spurious edges, clock steps) after the fault. On: the runs whose fault hit sensor or servo 1 / 2 / both (bus-wide kinds count "

@@ -41,6 +41,8 @@ class BiasFilter {
     return visit([&](auto& f) { return f.update(difference, r1, r2, landing_columns); });
   }
   void renew_landing(int sensor) { visit([sensor](auto& f) { f.renew_landing(sensor); }); }
+  // See FixedBiasFilter::widen_biases.
+  void widen_biases(Scalar sigma) { visit([sigma](auto& f) { f.widen_biases(sigma); }); }
   void observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise) {
     visit([&](auto& f) { f.observe_landing(residual, columns, noise); });
   }

@@ -36,6 +36,9 @@ struct BiasUpdate {
   bool accepted = false;
   bool recovered = false;  // this rejection triggered the covariance widening
   double nis = 0.0;        // normalised innovation squared νᵀ S⁻¹ ν
+  // L⁻¹ν with S = LLᵀ: unit white noise while the model holds (NaN if S was not positive definite).
+  std::array<double, 3> whitened{};
+  std::array<double, 3> innovation{};  // ν itself, in the measurement's units
 };
 
 }  // namespace driftless::est

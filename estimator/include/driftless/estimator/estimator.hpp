@@ -43,6 +43,7 @@ inline constexpr std::uint16_t degraded = 1u << 5;         // no sensor settled 
 inline constexpr std::uint16_t timing_anomaly = 1u << 6;   // sample interval non-positive or > 5× nominal
 inline constexpr std::uint16_t filter_recovered = 1u << 7;  // covariance widened after a run of rejections
 inline constexpr std::uint16_t servo_fault = 1u << 8;       // a servo turned uncommanded or rests far off: its sensor is out
+inline constexpr std::uint16_t bias_step = 1u << 9;         // a filter's innovations carry a lasting mean: a bias stepped (StepDetector)
 }  // namespace output_flags
 
 // The longest interval between two samples over which the filter lets the biases wander; a longer
@@ -82,6 +83,8 @@ class Estimator {
   const ServoWatch<Scalar>& servo_watch() const { return watch_; }
   const EstimatorConfig& config() const { return config_; }
   std::uint32_t timing_anomalies() const { return timing_anomalies_; }
+  const StepDetector& gyro_step_detector() const { return gyro_step_; }
+  const StepDetector& accel_step_detector() const { return accel_step_; }
 
  private:
   EstimatorConfig config_;
@@ -97,7 +100,13 @@ class Estimator {
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;
   ServoWatch<Scalar> watch_;
+  bool step_detection_;  // StepDetectorConfig::run_uncalibrated
+  StepDetector gyro_step_;
+  StepDetector accel_step_;
   void advance_time(double t_s);
+  // Feeds one filter's update to its step detector; on a new alarm widens that filter (if
+  // configured). Returns whether a step is seen now.
+  bool look_for_step(StepDetector& detector, const BiasUpdate& update, BiasFilter<Scalar>& filter);
   // The servo watch on a sample where both servos are at rest; a servo found turning settles again.
   void watch_servos(double t_s);
   // The settle state, and a fresh landing for every servo whose command changed.

@@ -8,6 +8,7 @@
 #include "driftless/estimator/calibration.hpp"
 #include "driftless/estimator/geometry.hpp"
 #include "driftless/estimator/schedule.hpp"
+#include "driftless/estimator/step_detector.hpp"
 
 namespace driftless::est {
 
@@ -36,6 +37,8 @@ struct EstimatorConfig {
   // vibration readings milliseconds apart differ by more than the sensors' noise (docs/results.md,
   // "Sample instants"). The firmware's pairing follows it (SamplePairer).
   bool align_sample_instants = true;
+  // A bias step (a shock) seen in each filter's innovations: flagged (output_flags::bias_step).
+  StepDetectorConfig step_detector;
 };
 
 // The landing σ of each servo the accelerometer filter runs with: 0 for both unless both servos'

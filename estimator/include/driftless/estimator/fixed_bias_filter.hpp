@@ -65,6 +65,10 @@ class FixedBiasFilter {
                     const LandingColumns& landing_columns = LandingColumns::Zero());
   // Servo `sensor` was commanded to move: wherever it lands is new (does nothing without landing angles).
   void renew_landing(int sensor);
+  // The biases have probably stepped (a shock): adds sigma² to their variances so the filter
+  // re-acquires them, and counts a recovery. The temperature coefficients and landings are left
+  // as they are: a shock steps the biases.
+  void widen_biases(Scalar sigma);
   // The landing errors seen through another quantity: residual = columns·(δ − δ̂) + n, n with
   // covariance `noise`, the biases of this filter not in it (the gyro difference while the unit
   // turns, for the accelerometer filter's landings). Does nothing without landing angles.
