@@ -106,11 +106,10 @@ void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Sca
 
 template <typename Scalar>
 bool Estimator<Scalar>::look_for_step(StepDetector& detector, const BiasUpdate& update, BiasFilter<Scalar>& filter) {
-  // Only steps below the gate. A rejected innovation (a servo far off its command, an outlier) is
-  // the gate's and the servo watch's to judge, and so is what follows the gate's own recovery:
-  // fed those, the detector widened the filter again while a servo 10° short was still in the
-  // difference, and the filter took the tilt as bias before the watch held the sensor out
-  // (FirmwareServoFault.AServoThatStopsShortIsFoundAndHeldOutOfTheOutput: 9 mg).
+  // Only steps below the gate: a step above it is the gate's recovery's to re-acquire, and a gross
+  // fault (a servo far off its command) the gate's and the servo watch's, so rejected innovations
+  // and the time after a recovery are not fed. Uncalibrated, each schedule state has an innovation
+  // mean of its own that it would take for steps (docs/estimator.md, "Bias steps below the gate").
   if (!step_detection_) return false;
   if (update.recovered) detector.hold_off(kStepHoldOffTimeConstants * config_.step_detector.time_constant_s);
   if (!update.accepted) return detector.on();
