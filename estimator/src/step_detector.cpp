@@ -9,9 +9,10 @@ bool StepDetector::update(const Vec3T<double>& whitened, const Vec3T<double>& in
     hold_off_s_ -= dt_s;
     return false;
   }
+  // Checked before clipping: a clamp may turn NaN into the bound.
+  if (!whitened.allFinite() || !innovation.allFinite()) return on_;
   const double weight = std::clamp(dt_s / config_.time_constant_s, 0.0, 1.0);
   const Vec3T<double> clipped = whitened.cwiseMax(-config_.clip).cwiseMin(config_.clip);
-  if (!clipped.allFinite() || !innovation.allFinite()) return on_;
   mean_ = (1.0 - weight) * mean_ + weight * clipped;
   // Clipped where the whitened one was, so an outlier moves it no more than the other.
   const Vec3T<double> scale = (whitened.array().abs() > config_.clip).select(clipped.cwiseQuotient(whitened), 1.0);
