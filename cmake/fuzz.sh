@@ -7,6 +7,8 @@
 #   DRIFTLESS_FUZZ_RUNS     executions per harness instead (the long runs of docs/reliability.md)
 #   DRIFTLESS_FUZZ_ONLY     space-separated harness names to run (default: every corpus/<harness>)
 #   DRIFTLESS_FUZZ_KEEP     a folder to keep each harness's grown corpus and log in (default: none)
+#   DRIFTLESS_FUZZ_TIMEOUT  seconds one input may take before it counts as a hang (default 10); the
+#                           time is wall time, so a long run sharing its cores needs more
 # Reproduce a finding: build-fuzz/fuzz/<harness> build-fuzz/findings/<harness>/crash-…
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,6 +18,8 @@ seconds=${DRIFTLESS_FUZZ_SECONDS:-30}
 runs=${DRIFTLESS_FUZZ_RUNS:-}
 [[ -z "$runs" || ( "$runs" =~ ^[0-9]+$ && "$runs" -gt 0 ) ]] || { echo "fuzz: DRIFTLESS_FUZZ_RUNS must be a whole number of executions" >&2; exit 2; }
 if [[ -n "$runs" ]]; then bound=(-runs="$runs" -max_total_time=0); else bound=(-max_total_time="$seconds"); fi
+timeout=${DRIFTLESS_FUZZ_TIMEOUT:-10}
+[[ "$timeout" =~ ^[0-9]+$ && "$timeout" -gt 0 ]] || { echo "fuzz: DRIFTLESS_FUZZ_TIMEOUT must be a whole number of seconds" >&2; exit 2; }
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
@@ -36,7 +40,7 @@ for name in $harnesses; do
   status=0
   # Leak checks stay on; -timeout and -rss_limit_mb turn a hang or a memory blow-up into a finding.
   start=$SECONDS
-  "$exe" "${bound[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$exe" "${bound[@]}" -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$work/$name/artifacts/" "$work/$name/corpus" >"$log" 2>&1 || status=$?
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
