@@ -1,12 +1,17 @@
 #include "driftless/estimator/estimator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace driftless::est {
 namespace {
 // How long, in the detector's time constants, it waits after the gate's recovery: long enough for
 // the servo watch to hold out a servo that came to rest far off (it takes up to 10 s).
 constexpr double kStepHoldOffTimeConstants = 5.0;
+
+double combined_density(const BiasFilterConfig& filter) {
+  return std::hypot(filter.noise_density[0], filter.noise_density[1]);
+}
 }  // namespace
 
 template <typename Scalar>
@@ -20,7 +25,19 @@ Estimator<Scalar>::Estimator(const EstimatorConfig& config)
       watch_(config.geometry, config.sample_rate_hz),
       step_detection_(config.calibration_id != 0 || config.step_detector.run_uncalibrated),
       gyro_step_(config.step_detector),
-      accel_step_(config.step_detector) {}
+      accel_step_(config.step_detector),
+      gyro_tuner_(config.noise_tuning, nominal_dt_s_, combined_density(config.gyro)),
+      accel_tuner_(config.noise_tuning, nominal_dt_s_, combined_density(config.accel)) {}
+
+template <typename Scalar>
+void Estimator<Scalar>::tune_noise(NoiseTuner& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first,
+                                   const Vec3T<Scalar>& second) {
+  const Vec3T<double> a = first.template cast<double>();
+  const Vec3T<double> b = second.template cast<double>();
+  if (!tuner.add(a - b, 0.5 * (a + b)) || !tuner.tuned()) return;
+  const double density = tuner.density();
+  filter.set_measurement_variance(static_cast<Scalar>(density * density / nominal_dt_s_));
+}
 
 template <typename Scalar>
 void Estimator<Scalar>::follow_commands(double t_s, const std::array<Scalar, kSensorCount>& command_rad) {
@@ -130,6 +147,9 @@ void Estimator<Scalar>::reset() {
   watch_.reset();
   gyro_step_.reset();
   accel_step_.reset();
+  // The noise found so far stays: the part has not changed, only what it was estimated to be.
+  gyro_tuner_.break_stretch();
+  accel_tuner_.break_stretch();
   has_previous_ = false;
   for (HeldSample& h : held_) h.valid = false;
 }
@@ -204,6 +224,8 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step_single(int sen
   out_.gyro_radps = out_.sensor_gyro_radps[k];
   out_.accel_mps2 = out_.sensor_accel_mps2[k];
   out_.flags |= output_flags::degraded | (sensor == 0 ? output_flags::sensor1_used : output_flags::sensor2_used);
+  gyro_tuner_.break_stretch();
+  accel_tuner_.break_stretch();
   return out_;
 }
 
@@ -216,6 +238,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
   std::array<Vec3T<Scalar>, kSensorCount> gyro_b;
   std::array<Vec3T<Scalar>, kSensorCount> accel_b;
   std::array<CorrectedSensor, kSensorCount> corrected;
+  std::array<CorrectedSensor, kSensorCount> tuner_b;
   const std::array<double, kSensorCount> sensor_t_s{sample.t_s, sample.t_s + sample.sensor2_offset_s};
   for (int i = 0; i < kSensorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -230,11 +253,29 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     const CorrectedSensor c = at_instant(k, instant_s, sensor_t_s[k], sample.command_rad[k], corrected[k]);
     gyro_b[k].noalias() = rotation[k] * c.gyro;
     accel_b[k].noalias() = rotation[k] * c.accel;
+    if (config_.noise_tuning.enabled) {
+      if (!(tuner_command_rad_[k] == sample.command_rad[k])) {
+        tuner_command_rad_[k] = sample.command_rad[k];
+        tuner_rotation_[k] = sensor_to_body<Scalar>(config_.geometry, static_cast<int>(k), sample.command_rad[k]);
+      }
+      tuner_b[k].gyro.noalias() = tuner_rotation_[k] * c.gyro;
+      tuner_b[k].accel.noalias() = tuner_rotation_[k] * c.accel;
+    }
   }
 
   const bool at_rest = out_.settled[0] && out_.settled[1];
   const bool watch_holds_out = watch_.holds_out(0) || watch_.holds_out(1);
+  // A stretch for the noise tuners is one dwell's settled samples without a gap.
+  if (!at_rest || watch_holds_out || settle_.commanded(0) || settle_.commanded(1) ||
+      (out_.flags & output_flags::timing_anomaly) != 0) {
+    gyro_tuner_.break_stretch();
+    accel_tuner_.break_stretch();
+  }
   if (at_rest && !watch_holds_out) {
+    if (config_.noise_tuning.enabled) {
+      tune_noise(gyro_tuner_, gyro_, tuner_b[0].gyro, tuner_b[1].gyro);
+      tune_noise(accel_tuner_, accel_, tuner_b[0].accel, tuner_b[1].accel);
+    }
     out_.flags |= output_flags::filter_updated;
     observe_landings_through_gyro(gyro_b, rotation);
     const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);

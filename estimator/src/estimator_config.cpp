@@ -57,6 +57,9 @@ void check_filter(const BiasFilterConfig& f, const std::string& prefix, const Fi
     errors.push_back({prefix + ".temperature_coefficient_sigma", "must be from 0 (off) to " + at_most("/°C")});
   if (!within(f.temperature_coefficient_walk, 0.0, top))
     errors.push_back({prefix + ".temperature_coefficient_walk", "must be from 0 to " + at_most("/°C/√s")});
+  // Beyond 10 °C the coefficients would miss most of a warm-up.
+  if (!within(f.temperature_deadband_c, 0.0, 10.0))
+    errors.push_back({prefix + ".temperature_deadband_c", "must be from 0 to 10 °C (0: the coefficients see every change)"});
 }
 
 bool is_rotation(const Eigen::Matrix3d& m) {
@@ -112,6 +115,14 @@ std::vector<ConfigError> validate(const EstimatorConfig& c) {
     errors.push_back({"step_detector.threshold", "must be a chi-square value from 1 to 1e6"});
   if (!within(c.step_detector.widen_factor, 0.0, 100.0))
     errors.push_back({"step_detector.widen_factor", "must be from 0 to 100"});
+  // Two clusters must fit in a dwell's settled part, and a cluster must hold at least two samples.
+  const double settled_s = c.schedule.dwell_s - c.schedule.settle_s;
+  if (!(std::isfinite(c.noise_tuning.cluster_s) && c.noise_tuning.cluster_s * c.sample_rate_hz >= 2.0 &&
+        2.0 * c.noise_tuning.cluster_s <= settled_s))
+    errors.push_back({"noise_tuning.cluster_s",
+                      "must hold at least 2 samples, and two of them must fit in schedule.dwell_s - schedule.settle_s"});
+  if (c.noise_tuning.min_pairs < 1) errors.push_back({"noise_tuning.min_pairs", "must be at least 1"});
+  if (c.noise_tuning.memory_pairs < 1) errors.push_back({"noise_tuning.memory_pairs", "must be at least 1"});
 
   bool axes_ok = true;
   for (std::size_t i = 0; i < kSensorCount; ++i) {

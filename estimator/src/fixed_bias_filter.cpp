@@ -45,7 +45,9 @@ void FixedBiasFilter<Scalar, T, L>::observe_temperature(int sensor, Scalar temp_
       reference_c_[k] = temp_c;
       have_reference_[k] = true;
     }
-    delta_t_[k] = temp_c - reference_c_[k];
+    const Scalar moved = temp_c - reference_c_[k];
+    const auto deadband = static_cast<Scalar>(config_.temperature_deadband_c);
+    delta_t_[k] = moved - std::clamp(moved, -deadband, deadband);
   }
 }
 

@@ -33,6 +33,7 @@ void read_filter(TableReader& r, est::BiasFilterConfig& f) {
   r.number("recovery_sigma", f.recovery_sigma);
   r.number("temperature_coefficient_sigma", f.temperature_coefficient_sigma);
   r.number("temperature_coefficient_walk", f.temperature_coefficient_walk);
+  r.number("temperature_deadband_c", f.temperature_deadband_c);
 }
 
 void read_document(const toml::table& root, const std::string& file, UnitConfig& c, std::vector<ConfigIssue>& issues,
@@ -79,6 +80,12 @@ void read_document(const toml::table& root, const std::string& file, UnitConfig&
     r.boolean("run_uncalibrated", e.step_detector.run_uncalibrated);
   });
   section("accel", [&](TableReader& r) { read_filter(r, e.accel); });
+  section("noise_tuning", [&](TableReader& r) {
+    r.boolean("enabled", e.noise_tuning.enabled);
+    r.number("cluster_s", e.noise_tuning.cluster_s);
+    r.integer("min_pairs", e.noise_tuning.min_pairs, 1, 100000000);
+    r.integer("memory_pairs", e.noise_tuning.memory_pairs, 1, 100000000);
+  });
   section("imu", [&](TableReader& r) {
     r.integer("address1", c.imu.address[0], 0x68, 0x69);
     r.integer("address2", c.imu.address[1], 0x68, 0x69);

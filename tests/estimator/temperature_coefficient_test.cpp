@@ -120,7 +120,9 @@ TEST(EstimatorTemperatureCoefficient, RampRecoversCoefficientsWithin3SigmaAndCor
     }
     // The coefficients are learned to a small fraction of their size, not just to their prior.
     EXPECT_LT(gyro_k_sigma.maxCoeff(), 2e-5);
-    EXPECT_DOUBLE_EQ(estimator.gyro_filter().temperature_offset(i), unit.temperature(k, kRampSeconds - 0.02) - unit.temp_start_c[k]);
+    // The coefficients see what the temperature moved beyond the deadband.
+    EXPECT_NEAR(estimator.gyro_filter().temperature_offset(i),
+                unit.temperature(k, kRampSeconds - 0.02) - unit.temp_start_c[k] - unit.config.gyro.temperature_deadband_c, 1e-12);
   }
   // The combined rate: noise-limited (per-sample noise 8.73e-5·√50/√2 ≈ 4.4e-4 rad/s per axis).
   EXPECT_LT(r.output_rate_error, 2.5e-3);
@@ -167,6 +169,7 @@ TEST(EstimatorTemperatureCoefficient, FloatBuildTracksTheRampToo) {
 TEST(EstimatorTemperatureCoefficient, ReferenceIsTheFirstFiniteTemperatureAndNaNHoldsTheOffset) {
   BiasFilterConfig c;
   c.temperature_coefficient_sigma = 1e-3;
+  c.temperature_deadband_c = 0.0;
   BiasFilter<double> f(c, 0.02);
   ASSERT_TRUE(f.has_temperature_coefficients());
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -187,6 +190,47 @@ TEST(EstimatorTemperatureCoefficient, ReferenceIsTheFirstFiniteTemperatureAndNaN
   f.reset();
   f.observe_temperature(0, 40.0);
   EXPECT_EQ(f.temperature_offset(0), 0.0);  // a reset takes a new reference
+}
+
+TEST(EstimatorTemperatureCoefficient, TheCoefficientsSeeOnlyWhatMovesBeyondTheDeadband) {
+  BiasFilterConfig c;
+  c.temperature_coefficient_sigma = 1e-3;
+  c.temperature_deadband_c = 0.25;
+  BiasFilter<double> f(c, 0.02);
+  f.observe_temperature(0, 30.0);
+  for (const double t : {30.1, 29.8, 30.25, 29.75}) {
+    f.observe_temperature(0, t);
+    EXPECT_EQ(f.temperature_offset(0), 0.0) << t;
+  }
+  f.observe_temperature(0, 31.0);
+  EXPECT_DOUBLE_EQ(f.temperature_offset(0), 0.75);
+  f.observe_temperature(0, 28.0);
+  EXPECT_DOUBLE_EQ(f.temperature_offset(0), -1.75);
+}
+
+// A die temperature that only flickers by its reading's steps (0.094 °C in the reference
+// recording) within the deadband leaves the filter exactly as a steady one does: the
+// coefficients are neither observed nor used.
+TEST(EstimatorTemperatureCoefficient, AFlickeringTemperatureWithinTheDeadbandChangesNothing) {
+  SyntheticUnit flicker = warming_unit(5e-3, 2e-2);
+  flicker.temp_rate_cps = {0.0, 0.0};
+  flicker.gyro_temp_coeff = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  flicker.accel_temp_coeff = flicker.gyro_temp_coeff;
+  SyntheticUnit steady = flicker;
+  Estimator<double> a(flicker.config);
+  Estimator<double> b(steady.config);
+  const double dt = 1.0 / flicker.config.sample_rate_hz;
+  for (long k = 0; k < 3000; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    est::DualImuSample s = flicker.sample(t, dt);
+    const est::DualImuSample r = steady.sample(t, dt);
+    for (std::size_t i = 0; i < 2; ++i) s.temp_c[i] += 0.094 * static_cast<double>((k / 37 + static_cast<long>(i)) % 3 - 1);
+    const EstimatorOutput oa = a.step(s);
+    const EstimatorOutput& ob = b.step(r);
+    ASSERT_EQ(oa.gyro_radps, ob.gyro_radps) << k;
+    ASSERT_EQ(oa.accel_mps2, ob.accel_mps2) << k;
+  }
+  EXPECT_EQ(a.gyro_filter().temperature_coefficient_sigma(0), b.gyro_filter().temperature_coefficient_sigma(0));
 }
 
 TEST(EstimatorTemperatureCoefficient, CurrentBiasCovarianceMatchesSigma) {

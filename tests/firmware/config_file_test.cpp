@@ -38,6 +38,12 @@ TEST(FirmwareConfigFile, ShippedFileLoadsAndMatchesTheCodeDefaults) {
   EXPECT_EQ(c.estimator.step_detector.widen, defaults.estimator.step_detector.widen);
   EXPECT_EQ(c.estimator.step_detector.widen_factor, defaults.estimator.step_detector.widen_factor);
   EXPECT_EQ(c.estimator.step_detector.run_uncalibrated, defaults.estimator.step_detector.run_uncalibrated);
+  EXPECT_EQ(c.estimator.noise_tuning.enabled, defaults.estimator.noise_tuning.enabled);
+  EXPECT_EQ(c.estimator.noise_tuning.cluster_s, defaults.estimator.noise_tuning.cluster_s);
+  EXPECT_EQ(c.estimator.noise_tuning.min_pairs, defaults.estimator.noise_tuning.min_pairs);
+  EXPECT_EQ(c.estimator.noise_tuning.memory_pairs, defaults.estimator.noise_tuning.memory_pairs);
+  EXPECT_EQ(c.estimator.gyro.temperature_deadband_c, defaults.estimator.gyro.temperature_deadband_c);
+  EXPECT_EQ(c.estimator.accel.temperature_deadband_c, defaults.estimator.accel.temperature_deadband_c);
   EXPECT_EQ(c.imu.address, defaults.imu.address);
   EXPECT_EQ(c.imu.dlpf_cfg, defaults.imu.dlpf_cfg);
   EXPECT_EQ(c.servo.channel, defaults.servo.channel);
@@ -125,6 +131,21 @@ TEST(FirmwareConfigFile, TheStepDetectorIsReadAndAnImpossibleThresholdNamed) {
   EXPECT_FALSE(bad.config.has_value());
   ASSERT_FALSE(bad.issues.empty());
   EXPECT_NE(format_issue(bad.issues.front()).find("threshold"), std::string::npos) << format_issue(bad.issues.front());
+}
+
+TEST(FirmwareConfigFile, TheNoiseTuningIsReadAndAClusterThatCannotFitNamed) {
+  const ConfigLoad load = load_config_text("[noise_tuning]\nenabled = false\nmin_pairs = 50\n[gyro]\ntemperature_deadband_c = 0\n", "n.toml");
+  ASSERT_TRUE(load.config.has_value());
+  EXPECT_FALSE(load.config->estimator.noise_tuning.enabled);
+  EXPECT_EQ(load.config->estimator.noise_tuning.min_pairs, 50u);
+  EXPECT_EQ(load.config->estimator.gyro.temperature_deadband_c, 0.0);
+  // Two clusters of 3 s do not fit in a dwell's 4 settled seconds.
+  const ConfigLoad bad = load_config_text("[noise_tuning]\ncluster_s = 3\n", "n.toml");
+  EXPECT_FALSE(bad.config.has_value());
+  ASSERT_FALSE(bad.issues.empty());
+  EXPECT_NE(format_issue(bad.issues.front()).find("noise_tuning.cluster_s"), std::string::npos) << format_issue(bad.issues.front());
+  const ConfigLoad negative = load_config_text("[accel]\ntemperature_deadband_c = -1\n", "n.toml");
+  EXPECT_FALSE(negative.config.has_value());
 }
 
 TEST(FirmwareConfigFile, LandingSigmaIsReadInDegreesAndZeroTurnsItOff) {

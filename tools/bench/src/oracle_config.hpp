@@ -1,6 +1,6 @@
 #pragma once
 // The oracle's estimator model: the firmware's configuration with the simulator's true noise
-// parameters and no landing estimates. The simulated in-run bias is a random walk K plus a Gauss–Markov process (σ, τ);
+// parameters (so it has nothing to tune) and no landing estimates. The simulated in-run bias is a random walk K plus a Gauss–Markov process (σ, τ);
 // a random-walk filter matched to it at time scales shorter than τ (where the filter's time
 // constant lies) uses the rate density of both: K² + 2σ²/τ.
 #include <cmath>
@@ -24,6 +24,7 @@ inline est::EstimatorConfig oracle_config(est::EstimatorConfig config, const sim
   }
   config.gyro.bias_correlation_time_s = 0.0;
   config.accel.bias_correlation_time_s = 0.0;
+  config.noise_tuning.enabled = false;
   // It de-rotates with the angle each servo really came to rest at: nothing left to estimate.
   config.geometry.landing_sigma_rad = 0.0;
   return config;

@@ -47,6 +47,7 @@ class BiasFilter {
     visit([&](auto& f) { f.observe_landing(residual, columns, noise); });
   }
   Scalar measurement_variance() const { return visit([](const auto& f) { return f.measurement_variance(); }); }
+  void set_measurement_variance(Scalar variance) { visit([variance](auto& f) { f.set_measurement_variance(variance); }); }
 
   bool has_temperature_coefficients() const {
     return visit([](const auto& f) { return std::decay_t<decltype(f)>::kTemperatureCoefficients; });

@@ -30,6 +30,11 @@ struct BiasFilterConfig {
   // dependence moves as the temperature does; may be 0. Gyro default: the datasheet quadratic
   // term's slope change over a 25 °C warm-up (≈2e-3 rad/s/°C) spread over an hour.
   double temperature_coefficient_walk = 3e-5;
+  // The coefficients take part only as far as the temperature moves beyond this from its
+  // reference, °C: ΔT = T − T_ref less its clamp to ±deadband. Within it the bias b alone
+  // follows, as the random walk can, and the coefficients add no freedom that a temperature
+  // steady but for its reading's steps would turn into noise (docs/estimator.md, "Noise model").
+  double temperature_deadband_c = 0.25;
 };
 
 struct BiasUpdate {

@@ -11,6 +11,7 @@
 
 #include "driftless/estimator/bias_filter.hpp"
 #include "driftless/estimator/estimator_config.hpp"
+#include "driftless/estimator/noise_tuner.hpp"
 #include "driftless/estimator/servo_watch.hpp"
 #include "driftless/estimator/settle_tracker.hpp"
 
@@ -85,6 +86,8 @@ class Estimator {
   std::uint32_t timing_anomalies() const { return timing_anomalies_; }
   const StepDetector& gyro_step_detector() const { return gyro_step_; }
   const StepDetector& accel_step_detector() const { return accel_step_; }
+  const NoiseTuner& gyro_noise_tuner() const { return gyro_tuner_; }
+  const NoiseTuner& accel_noise_tuner() const { return accel_tuner_; }
 
  private:
   EstimatorConfig config_;
@@ -103,6 +106,15 @@ class Estimator {
   bool step_detection_;  // StepDetectorConfig::run_uncalibrated
   StepDetector gyro_step_;
   StepDetector accel_step_;
+  NoiseTuner gyro_tuner_;
+  NoiseTuner accel_tuner_;
+  // R_i at the commanded angle without the landing estimate, which moves within a dwell as the
+  // filter learns it: the tuners' difference must change only by noise. Cached per command.
+  std::array<Scalar, kSensorCount> tuner_command_rad_{std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
+  std::array<Mat3T<Scalar>, kSensorCount> tuner_rotation_{Mat3T<Scalar>::Identity(), Mat3T<Scalar>::Identity()};
+  // Feeds one settled sample's difference and mean to a tuner; once it has an estimate, that
+  // filter's measurement variance follows it.
+  void tune_noise(NoiseTuner& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first, const Vec3T<Scalar>& second);
   void advance_time(double t_s);
   // Feeds one filter's update to its step detector; on a new alarm widens that filter (if
   // configured). Returns whether a step is seen now.

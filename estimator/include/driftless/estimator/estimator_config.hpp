@@ -7,6 +7,7 @@
 #include "driftless/estimator/bias_filter.hpp"
 #include "driftless/estimator/calibration.hpp"
 #include "driftless/estimator/geometry.hpp"
+#include "driftless/estimator/noise_tuner.hpp"
 #include "driftless/estimator/schedule.hpp"
 #include "driftless/estimator/step_detector.hpp"
 
@@ -39,6 +40,9 @@ struct EstimatorConfig {
   bool align_sample_instants = true;
   // A bias step (a shock) seen in each filter's innovations: flagged (output_flags::bias_step).
   StepDetectorConfig step_detector;
+  // The white-noise densities found in the data (NoiseTuner) replace gyro.noise_density and
+  // accel.noise_density once enough of it is seen; the configured values are the start.
+  NoiseTuningConfig noise_tuning;
 };
 
 // The landing σ of each servo the accelerometer filter runs with: 0 for both unless both servos'

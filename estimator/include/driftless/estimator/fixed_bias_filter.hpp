@@ -6,7 +6,8 @@
 // Without temperature coefficients the state is x = [b1; b2] in R⁶, each bias in its own sensor
 // frame. With them each bias also has a coefficient, bias_i(t) = b_i + k_i·(T_i(t) − T_i,ref), so
 // x = [b1; b2; k1; k2] in R¹² and H = [R1, −R2, R1ΔT1, −R2ΔT2]. T_i,ref is sensor i's temperature at
-// the first sample with a finite temperature after a reset. bias(), sigma(), state() and
+// the first sample with a finite temperature after a reset; ΔT is what the temperature moved beyond
+// BiasFilterConfig::temperature_deadband_c of it (0 within). bias(), sigma(), state() and
 // covariance() always describe the current bias b + k·ΔT.
 //
 // With landing angles the state ends with δ = [δ1; δ2]: the angle by which each servo came to rest
@@ -74,6 +75,8 @@ class FixedBiasFilter {
   // turns, for the accelerometer filter's landings). Does nothing without landing angles.
   void observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise);
   Scalar measurement_variance() const { return measurement_variance_; }
+  // Per axis of y, from now on (the noise densities found in the data: NoiseTuner).
+  void set_measurement_variance(Scalar variance) { measurement_variance_ = variance; }
 
   // The current biases [b1 + k1ΔT1; b2 + k2ΔT2] and their covariance.
   Vec6 state() const;
