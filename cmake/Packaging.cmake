@@ -4,7 +4,8 @@
 # maintainer scripts that create that user and its groups (i2c, gpio, dialout, plugdev).
 include(GNUInstallDirs)
 
-set(_driftless_programs driftless driftless-recv driftless-replay driftless-report driftless-allan driftless-calibrate)
+set(_driftless_programs driftless driftless-recv driftless-replay driftless-pair-recording driftless-report driftless-allan
+                        driftless-calibrate)
 foreach(program ${_driftless_programs})
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -96,6 +96,15 @@ void make_inputs(const fs::path& dir) {
   mpu << "time_s,gyro_x_dps,acc_x_g\n";
   Lcg noise(7);
   for (int k = 0; k < 20000; ++k) mpu << k / 99.317 << ',' << 0.05 * noise.uniform() << ',' << 0.002 * noise.uniform() << '\n';
+  // driftless-pair-recording: a still IMU's recording, Z up reading -1 g, and the replay's 100 Hz config.
+  std::ofstream still(dir / "mpu6050_static_10min.csv");
+  still << "t_s,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,acc_z_g,temp_C\n";
+  for (int k = 0; k < 12000; ++k) {
+    still << k / 99.317 << ',' << 4.5 + 0.05 * noise.uniform() << ',' << 0.05 + 0.05 * noise.uniform() << ',' << 1.1 + 0.05 * noise.uniform()
+          << ',' << 0.04 + 0.002 * noise.uniform() << ',' << 0.07 + 0.002 * noise.uniform() << ',' << -1.03 + 0.002 * noise.uniform()
+          << ",25.3\n";
+  }
+  std::ofstream(dir / "rate100.toml") << "sample_rate_hz = 100\n";
 }
 
 // "serial: pty /dev/pts/N" from a firmware started in the background, and the folder it runs in.

@@ -104,6 +104,33 @@ TEST(ToolsRunfiles, TruthFilterColumnsAreOptionalAndMayBeUnknown) {
   }
 }
 
+// A replay of a real part's recording (driftless-pair-recording) knows the motion, not the
+// sensors' biases: those columns may be NaN, an infinite one never.
+TEST(ToolsRunfiles, TruthBiasesMayBeUnknown) {
+  const fs::path dir = scratch_dir();
+  run::TruthRow row;
+  row.t_s = 1.0;
+  row.force_mps2 = {0.0, 0.0, 9.80665};
+  row.gyro_bias_radps = run::TruthRow::kUnknown;
+  row.accel_bias_mps2 = run::TruthRow::kUnknown;
+  run::TruthRow infinite = row;
+  infinite.t_s = 2.0;
+  infinite.accel_bias_mps2[1][0] = std::numeric_limits<double>::infinity();
+  {
+    run::TruthWriter writer(dir / "unknown.csv");
+    writer.write(row);
+    writer.close();
+    run::TruthWriter bad(dir / "infinite.csv");
+    bad.write(infinite);
+    bad.close();
+  }
+  const std::vector<run::TruthRow> rows = run::read_truth_file(dir / "unknown.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(std::isnan(rows[0].gyro_bias_radps[1][2]));
+  EXPECT_EQ(rows[0].force_mps2[2], 9.80665);
+  EXPECT_THROW(run::read_truth_file(dir / "infinite.csv"), csv::CsvError);
+}
+
 TEST(ToolsRunfiles, RowsReadBackBitExact) {
   const fs::path dir = scratch_dir();
   const SyntheticStream s = make_stream(300, 21);

@@ -1,5 +1,6 @@
 #include "summary.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -85,6 +86,34 @@ void residuals(std::string& md, const RunData& run, const CorrectedGyroSeries& c
     md += std::string("| ") + kAxis[a] + " | " + fmt("%+.2f", g) + " | " + fmt("%+.3f", f) + " |\n";
   }
   md += "\n";
+  if (!c.truth_removed) return;
+  // The bench's figure (docs/benchmarks.md): the RMS over windows of the window means, here over
+  // the whole windows of the second half, and the norm of the per-axis RMS.
+  constexpr double kWindowS = 100.0;
+  const auto windows = static_cast<int>(std::floor((run.t_end() - from) / kWindowS));
+  if (windows < 1) return;
+  std::array<double, 3> gyro_ms{};
+  std::array<double, 3> accel_ms{};
+  for (int w = 0; w < windows; ++w) {
+    const double begin = from + w * kWindowS;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double g = mean_between(c.t_s, c.rate_radps[a], c.valid, begin, begin + kWindowS) * kDegPerHourPerRadPerSecond;
+      const double f = mean_between(c.t_s, c.accel_mps2[a], c.valid, begin, begin + kWindowS) * kMilliGPerMps2;
+      gyro_ms[a] += g * g / windows;
+      accel_ms[a] += f * f / windows;
+    }
+  }
+  md += "In " + std::to_string(windows) + " whole " + fmt("%.0f", kWindowS) +
+        " s windows from there (the bench's residual: RMS of the window means, and the norm of the three):\n\n";
+  md += "| axis | gyro [°/h] | accelerometer [mg] |\n|---|---:|---:|\n";
+  double gyro_norm = 0.0;
+  double accel_norm = 0.0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    md += std::string("| ") + kAxis[a] + " | " + fmt("%.2f", std::sqrt(gyro_ms[a])) + " | " + fmt("%.3f", std::sqrt(accel_ms[a])) + " |\n";
+    gyro_norm += gyro_ms[a];
+    accel_norm += accel_ms[a];
+  }
+  md += "| norm | **" + fmt("%.2f", std::sqrt(gyro_norm)) + "** | **" + fmt("%.3f", std::sqrt(accel_norm)) + "** |\n\n";
 }
 
 void final_biases(std::string& md, const RunData& run) {

@@ -189,21 +189,25 @@ std::vector<RawRow> read_raw_file(const std::filesystem::path& path, std::vector
 }
 
 std::vector<TruthRow> read_truth_file(const std::filesystem::path& path, std::vector<std::string>* notes) {
-  // Files from before the filter columns have the others only; those columns alone may be NaN.
+  // Files from before the filter columns have the others only. NaN means "not known": allowed in
+  // the filter columns and in the sensors' bias columns (a replay of a real part's recording knows
+  // its motion, not its biases: driftless-pair-recording), never in the motion or the time.
   const std::vector<std::string>& filter = truth_filter_bias_columns();
   const bool has_filter = csv::CsvReader(path).find_column(filter.front()).has_value();
   std::vector<std::string> columns(truth_columns().begin(), truth_columns().end() - static_cast<std::ptrdiff_t>(filter.size()));
   const std::size_t base_count = columns.size();
   if (has_filter) columns.insert(columns.end(), filter.begin(), filter.end());
   ReadOptions options;
-  options.allow_nan = has_filter;
+  options.allow_nan = true;
   NumericRowReader reader(path, columns, options);
+  constexpr std::size_t kFirstBiasColumn = 9;  // t_s, ω (3), f (3), θ (2), then bg1, bg2, ba1, ba2
   std::vector<double> v;
   std::vector<TruthRow> rows;
   while (reader.next(v)) {
     bool refused = false;
     for (std::size_t c = 0; c < v.size() && !refused; ++c) {
-      if (std::isinf(v[c]) || (c < base_count && std::isnan(v[c]))) {
+      const bool bias_column = c >= kFirstBiasColumn && c < kFirstBiasColumn + 12;
+      if (std::isinf(v[c]) || (c < base_count && !bias_column && std::isnan(v[c]))) {
         reader.refuse_row(c, "not a finite number");  // throws: this reader does not skip rows
         refused = true;
       }
