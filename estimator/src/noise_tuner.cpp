@@ -8,7 +8,7 @@ namespace {
 // χ²(3) at 0.1 %: a cluster pair of white noise alone passes the motion test 999 times in 1000.
 constexpr double kMotionChi2 = 16.27;
 // A pair whose difference moved this many times the expected Δ² (summed over the axes) is not
-// noise: χ²(3) exceeds 3·20 once in some 10⁻¹¹ for white noise.
+// noise: for white noise χ²(3) exceeds 3·20 with a probability below 10⁻¹¹.
 constexpr double kOutlierRatio = 20.0;
 // The estimate is held within this factor of the configured density either way: a part is not
 // ten times better or worse than its datasheet, and a noise-free input (a perfect simulated
@@ -61,13 +61,14 @@ bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean)
   // E[Δ²] per axis of the difference's cluster means is 2N²/τ; of the sensors' mean, a quarter of it.
   // The motion test's scale is the running estimate once a few pairs have made one.
   constexpr std::uint32_t kPairsForScale = 20;
-  const double density = pairs_used_ >= kPairsForScale ? std::max(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange)
-                                                      : configured_density_;
+  const double running = std::max(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange);
+  const double density = pairs_used_ >= kPairsForScale ? running : configured_density_;
   const double expected_difference_step = 2.0 * density * density / cluster_s_;
   const double mean_step_squared = (mean_mean - previous_mean).squaredNorm();
   const double difference_step_squared = (difference_mean - previous_difference).squaredNorm();
   const bool unit_moved = mean_step_squared > kMotionChi2 * 0.25 * expected_difference_step;
-  const bool outlier = pairs_used_ >= kPairsForScale && difference_step_squared > kOutlierRatio * 3.0 * expected_difference_step;
+  const bool outlier =
+      pairs_used_ >= kPairsForScale && difference_step_squared > kOutlierRatio * 3.0 * expected_difference_step;
   if (unit_moved || outlier || !std::isfinite(difference_step_squared) || !std::isfinite(mean_step_squared)) {
     ++pairs_refused_;
     return false;
