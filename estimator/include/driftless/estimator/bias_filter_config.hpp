@@ -33,7 +33,7 @@ struct BiasFilterConfig {
   // The coefficients take part only as far as the temperature moves beyond this from its
   // reference, °C: ΔT = T − T_ref less its clamp to ±deadband. Within it the bias b alone
   // follows, as the random walk can, and the coefficients add no freedom that a temperature
-  // steady but for its reading's steps would turn into noise (docs/estimator.md, "Noise model").
+  // steady but for its reading's steps would turn into noise (docs/estimator.md, "Temperature coefficients").
   double temperature_deadband_c = 0.25;
 };
 

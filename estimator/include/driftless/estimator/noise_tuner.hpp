@@ -2,7 +2,7 @@
 // Finds the white-noise density of one quantity's difference signal (the two sensors, de-rotated,
 // subtracted) from the data, so the filter's measurement variance fits the part it runs on
 // instead of the datasheet's figure (a real MPU6050's gyro noise is often twice it; a filter
-// told half the true noise follows each sample too closely, docs/estimator.md "Noise model").
+// told half the true noise follows each sample too closely, docs/estimator.md "The noise found in the data").
 //
 // The Allan variance at a short cluster time τ: within one dwell (both sensors settled, no servo
 // commanded in between), consecutive means of n = τ/dt samples differ by Δ, and for white noise of
