@@ -291,6 +291,7 @@ World::Instant World::compute_instant(const State& state) const {
     truth.theta_rad[i] = servo.angle_rad();
     truth.theta_rate_radps[i] = servo.rate_radps();
     truth.theta_accel_radps2[i] = servo.accel_radps2();
+    truth.theta_mean_landing_rad[i] = servo.settle_angle_rad() - servo.last_repeatability_error_rad();
     truth.temp_c[i] = state.die_temp_c[i];
   }
   for (std::size_t i = 0; i < 2; ++i) {

@@ -1,6 +1,8 @@
 // The --oracle-fitted experiment swaps exactly the terms it names, for both sensors, and nothing else.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "oracle_fitted.hpp"
 
 namespace driftless::test {
@@ -37,6 +39,11 @@ TEST(BenchOracleFitted, TakesOnlyTheNamedTermsFromTheFit) {
 TEST(BenchOracleFitted, EveryListedTermIsKnownAndNothingElse) {
   for (const bench::FittedTerm& t : bench::oracle_fitted_terms()) {
     EXPECT_TRUE(bench::known_oracle_fitted_term(t.key)) << t.key;
+    if (t.key == "landings") {  // not a calibration term: it changes what the oracle is fed (below)
+      EXPECT_TRUE(bench::oracle_estimates_landings({std::string(t.key)}));
+      continue;
+    }
+    EXPECT_FALSE(bench::oracle_estimates_landings({std::string(t.key)})) << t.key;
     const est::Calibration fitted = fitted_calibration();
     est::EstimatorConfig oracle;
     const est::EstimatorConfig before = oracle;
@@ -51,6 +58,20 @@ TEST(BenchOracleFitted, EveryListedTermIsKnownAndNothingElse) {
   }
   EXPECT_FALSE(bench::known_oracle_fitted_term("gyro_bias"));
   EXPECT_FALSE(bench::known_oracle_fitted_term(""));
+}
+
+// The landing states at the true spread: a uniform ±0.2° per move is σ 0.115°, in use once both
+// servos' end points are calibrated (the oracle's are the true ones).
+TEST(BenchOracleFitted, LandingEstimatesTakeTheTrueSpread) {
+  est::EstimatorConfig oracle;
+  oracle.geometry.landing_sigma_rad = 0.0;  // as oracle_config leaves it
+  for (auto& ends : oracle.geometry.endpoints) ends = est::EndpointCalibration{};
+  EXPECT_EQ(est::landing_sigma_in_use(oracle)[0], 0.0);
+  const double r = 0.2 * 3.14159265358979323846 / 180.0;
+  bench::take_landing_estimates({r, 2.0 * r}, oracle);
+  const std::array<double, 2> in_use = est::landing_sigma_in_use(oracle);
+  EXPECT_NEAR(in_use[0], r / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(in_use[1], 2.0 * r / std::sqrt(3.0), 1e-15);
 }
 
 }  // namespace

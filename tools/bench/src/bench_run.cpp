@@ -56,6 +56,10 @@ est::EstimatorConfig with_calibration(est::EstimatorConfig config, const est::Ca
 est::EstimatorConfig oracle_estimator_config(const RunSpec& spec, const fw::UnitConfig& config, const sim::UnitCalibrationTruth& unit) {
   est::EstimatorConfig oracle = with_calibration(oracle_config(config.estimator, spec.scenario.unit.world), true_calibration(unit));
   if (spec.calibration) take_fitted_terms(spec.oracle_fitted, *spec.calibration, oracle);
+  if (oracle_estimates_landings(spec.oracle_fitted)) {
+    const auto& servos = spec.scenario.unit.world.servos;
+    take_landing_estimates({servos[0].repeatability_rad, servos[1].repeatability_rad}, oracle);
+  }
   return oracle;
 }
 
@@ -75,6 +79,7 @@ class Scorer final : public fw::SampleObserver {
         oracle_config_(oracle_estimator_config(spec, config, unit)),
         oracle_(oracle_config_),
         true_motion_oracle_(oracle_config_),
+        estimate_landings_(oracle_estimates_landings(spec.oracle_fitted)),
         baseline_geometry_(config.estimator.geometry),
         filter_bias_truth_(config.estimator, unit) {
     baseline_geometry_.endpoints = {};  // the baselines are what a user without this calibration does
@@ -91,7 +96,7 @@ class Scorer final : public fw::SampleObserver {
     for (std::size_t k = 0; k < 2; ++k) {
       std::vector<CommandEvent>& list = events_[k];
       if (!list.empty() && !list.back().captured && t.t_s >= list.back().capture_at_abs_s) {
-        list.back().theta = t.theta_rad[k];
+        list.back().theta = oracle_angle(t, k);
         list.back().captured = true;
       }
     }
@@ -231,7 +236,7 @@ class Scorer final : public fw::SampleObserver {
     for (std::size_t k = 0; k < 2; ++k) {
       if (events_[k].empty() || s.input.command_rad[k] != last_command_[k]) {
         if (!events_[k].empty() && !events_[k].back().captured) {
-          events_[k].back().theta = tr.theta_rad[k];  // changed again before it settled
+          events_[k].back().theta = oracle_angle(tr, k);  // changed again before it settled
           events_[k].back().captured = true;
         }
         events_[k].push_back({s.input.command_rad[k], false, boot_s + s.input.t_s + config_.estimator.schedule.settle_s});
@@ -288,7 +293,7 @@ class Scorer final : public fw::SampleObserver {
         CommandEvent& e = events_[k][item.event[k]];
         if (!e.captured && !flush) return;
         if (!e.captured) {
-          e.theta = (truths_.latest() != nullptr ? *truths_.latest() : item.truth).theta_rad[k];
+          e.theta = oracle_angle(truths_.latest() != nullptr ? *truths_.latest() : item.truth, k);
           e.captured = true;
         }
         item.input.command_rad[k] = e.theta;
@@ -302,8 +307,11 @@ class Scorer final : public fw::SampleObserver {
         score(Method::oracle_true_motion, item.input.t_s, l.gyro_radps, l.accel_mps2, scored_rate(tr), scored_force(tr));
       }
       if (o.settled[0] && o.settled[1]) {
-        const simboard::FilterBias b =
-            simboard::filter_bias(oracle_config_, unit_, {item.input.command_rad[0], item.input.command_rad[1]}, tr);
+        // What its filter should hold is de-rotated with the angles the servos really rest at: an
+        // oracle that estimates the landings holds each landing error apart from the biases.
+        const std::array<double, 2> at = estimate_landings_ ? std::array<double, 2>{tr.theta_rad[0], tr.theta_rad[1]}
+                                                            : std::array<double, 2>{item.input.command_rad[0], item.input.command_rad[1]};
+        const simboard::FilterBias b = simboard::filter_bias(oracle_config_, unit_, at, tr);
         score_bias(1, item.input.t_s, oracle_, b.gyro.data(), b.accel.data());
       }
       pending_.pop_front();
@@ -317,6 +325,12 @@ class Scorer final : public fw::SampleObserver {
     bool done = false;
   };
 
+  // The angle the oracle de-rotates servo k with: where it landed, or with --oracle-fitted landings
+  // where it lands on average for its command.
+  double oracle_angle(const sim::TruthSample& t, std::size_t k) const {
+    return estimate_landings_ ? t.theta_mean_landing_rad[k] : t.theta_rad[k];
+  }
+
   const RunSpec& spec_;
   const fw::UnitConfig& config_;
   const sim::UnitCalibrationTruth& unit_;
@@ -325,6 +339,7 @@ class Scorer final : public fw::SampleObserver {
   est::EstimatorConfig oracle_config_;
   est::Estimator<double> oracle_;
   est::Estimator<double> true_motion_oracle_;
+  bool estimate_landings_;
   static constexpr std::size_t kChipSamplesKept = 64;
   static constexpr double kChipMatchS = 1e-3;     // the stream's instants are exact to µs; a period is 5 ms
   static constexpr double kSameInstantS = 1e-7;   // truth is recorded at sensor 1's sample instants

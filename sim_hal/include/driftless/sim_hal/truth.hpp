@@ -21,6 +21,10 @@ struct TruthSample {
   double theta_rad[2] = {0.0, 0.0};
   double theta_rate_radps[2] = {0.0, 0.0};
   double theta_accel_radps2[2] = {0.0, 0.0};
+  // Where each servo's drive is heading less this move's repeatability error: the angle it lands
+  // at on average for its current command (the pulse it really gets, its end's offset, a fault's
+  // stop short), about which each move scatters.
+  double theta_mean_landing_rad[2] = {0.0, 0.0};
   // Every additive error except white noise and quantization, in S_i: turn-on + in-run +
   // temperature terms + bias steps (+ g-sensitivity·f_S for the gyro). Scale factor and
   // misalignment are not bias: m = C·x_S + bias + noise.
