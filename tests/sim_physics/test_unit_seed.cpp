@@ -111,6 +111,9 @@ TEST(SimPhysicsCalibrationTruth, ServosSettleWhereTheTruthSaysPlusTheMovesRepeat
       const auto e = static_cast<std::size_t>(end);
       const double repeatability = world.servo(i).last_repeatability_error_rad();
       EXPECT_NEAR(world.truth().theta_rad[i], s.settled_angle_rad[e] + repeatability, 1e-7) << i << end;
+      // Where it lands on average for this pulse: the move's repeatability error taken out.
+      EXPECT_NEAR(world.truth().theta_mean_landing_rad[i], s.settled_angle_rad[e], 1e-7) << i << end;
+      EXPECT_NEAR(world.truth().theta_rad[i] - world.truth().theta_mean_landing_rad[i], repeatability, 1e-7) << i << end;
       EXPECT_NE(s.settled_angle_rad[e], commanded);
       EXPECT_NEAR(s.settled_angle_rad[e], commanded, 1.5 * kDeg);
       const Eigen::AngleAxisd apart(Eigen::Matrix3d(world.sensor_to_body(i).transpose() * s.sensor_to_body_at_end[e]));
