@@ -30,10 +30,13 @@ void NoiseTuner::break_stretch() {
   have_previous_ = false;
 }
 
+double NoiseTuner::running_density() const {
+  return std::max(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange);
+}
+
 double NoiseTuner::density() const {
   if (!tuned()) return configured_density_;
-  return std::clamp(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange,
-                    configured_density_ * kDensityRange);
+  return std::min(running_density(), configured_density_ * kDensityRange);
 }
 
 bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean) {
@@ -61,8 +64,7 @@ bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean)
   // E[Δ²] per axis of the difference's cluster means is 2N²/τ; of the sensors' mean, a quarter of it.
   // The motion test's scale is the running estimate once a few pairs have made one.
   constexpr std::uint32_t kPairsForScale = 20;
-  const double running = std::max(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange);
-  const double density = pairs_used_ >= kPairsForScale ? running : configured_density_;
+  const double density = pairs_used_ >= kPairsForScale ? running_density() : configured_density_;
   const double expected_difference_step = 2.0 * density * density / cluster_s_;
   const double mean_step_squared = (mean_mean - previous_mean).squaredNorm();
   const double difference_step_squared = (difference_mean - previous_difference).squaredNorm();

@@ -185,16 +185,15 @@ void print_result(const Settings& s, replay::InputKind kind, const replay::Repla
   print_vector("accel 2", estimator.accel_filter().bias(1), kMilliG, "mg");
   if (config.estimator.noise_tuning.enabled) {
     // Per sensor, as the configuration's noise_density: both sensors alike (only their sum is seen).
-    const auto describe = [](const char* name, const est::NoiseTuner& tuner, const est::BiasFilterConfig& filter, double scale,
-                             const char* unit) {
-      const double configured = std::hypot(filter.noise_density[0], filter.noise_density[1]) / std::sqrt(2.0);
+    const auto describe = [](const char* name, const est::NoiseTuner& tuner, double scale, const char* unit) {
+      const double configured = tuner.configured_density() / std::sqrt(2.0);
       const double in_use = tuner.density() / std::sqrt(2.0);
       std::printf("  %-22s %12.4g %s (configured %.4g; %s, %u cluster pairs, %u refused)\n", name, in_use * scale, unit,
                   configured * scale, tuner.tuned() ? "in use" : "not yet in use", tuner.pairs_used(), tuner.pairs_refused());
     };
     std::printf("white-noise density found in the data (per sensor):\n");
-    describe("gyro", estimator.gyro_noise_tuner(), config.estimator.gyro, 180.0 / 3.14159265358979323846, "deg/s/sqrt(Hz)");
-    describe("accel", estimator.accel_noise_tuner(), config.estimator.accel, 1e6 / 9.80665, "ug/sqrt(Hz)");
+    describe("gyro", estimator.gyro_noise_tuner(), 180.0 / 3.14159265358979323846, "deg/s/sqrt(Hz)");
+    describe("accel", estimator.accel_noise_tuner(), 1e6 / 9.80665, "ug/sqrt(Hz)");
   }
   std::printf("written:\n  %s (%llu rows)\n  %s (%zu rows)\n", (fs::path(s.out_dir) / run::kCorrectedFile).string().c_str(),
               static_cast<unsigned long long>(replay_run.samples()), (fs::path(s.out_dir) / run::kBiasFile).string().c_str(),

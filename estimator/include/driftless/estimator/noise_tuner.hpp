@@ -46,10 +46,14 @@ class NoiseTuner {
   // 8 times the configured), else the configured.
   double density() const;
   bool tuned() const { return pairs_used_ >= config_.min_pairs; }
+  double configured_density() const { return configured_density_; }
   std::uint32_t pairs_used() const { return pairs_used_; }
   std::uint32_t pairs_refused() const { return pairs_refused_; }
 
  private:
+  // √(AVAR·τ) of the pairs counted so far, not below the bottom of the range.
+  double running_density() const;
+
   NoiseTuningConfig config_;
   double cluster_s_;
   std::uint32_t cluster_samples_;
