@@ -3,9 +3,9 @@
 // length limits, zero-extended, and its re-serialised bytes (header as received, CRC recomputed)
 // stand in the stream in delivery order, complete by the byte whose arrival delivered it — so no
 // frame is ever reported whose CRC does not verify, and none waits for bytes its CRC does not
-// cover. The clean frame
-// must come out unless a delivered frame really overlaps it; feeding byte by byte and all at once
-// must agree on frames and counters. A parser holding a signing key, on the same bytes and a
+// cover. The clean frame must come out unless a delivered frame (or a MAVLink 1 frame whose CRC
+// verifies) really overlaps it; feeding byte by byte and all at once must agree on frames and
+// counters. A parser holding a signing key, on the same bytes and a
 // clean signed frame after them, delivers no signed frame whose signature does not verify, and
 // its byte-wise and whole-buffer feeding agree too.
 #include <algorithm>
@@ -50,6 +50,23 @@ std::vector<std::uint8_t> serialised(const Frame& frame, const MessageInfo& info
   out[header_length_v2 + frame.payload_length] = static_cast<std::uint8_t>(crc.value() & 0xFF);
   out[header_length_v2 + frame.payload_length + 1] = static_cast<std::uint8_t>(crc.value() >> 8);
   return out;
+}
+
+// A MAVLink 1 frame of the dialect whose CRC verifies, starting at `at`: the parser takes it as a
+// frame (counted, not delivered), so it may cover the clean frame as a delivered one may.
+bool verified_v1_frame_at(std::span<const std::uint8_t> stream, std::size_t at, std::size_t& end) {
+  if (at + header_length_v1 > stream.size() || stream[at] != magic_v1) return false;
+  const MessageInfo* info = find_message(dialect_messages, stream[at + 5]);
+  const std::size_t payload_length = stream[at + 1];
+  if (info == nullptr || payload_length > info->max_payload_length) return false;
+  const std::size_t crc_offset = at + header_length_v1 + payload_length;
+  if (crc_offset + checksum_length > stream.size()) return false;
+  Crc16Mcrf4xx crc;
+  crc.add(stream.subspan(at + 1, crc_offset - at - 1));
+  crc.add(info->crc_extra);
+  if (crc.value() != static_cast<std::uint16_t>(stream[crc_offset] | (stream[crc_offset + 1] << 8))) return false;
+  end = crc_offset + checksum_length;
+  return true;
 }
 
 bool same_frame(const Frame& a, const Frame& b) {
@@ -117,9 +134,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (begin == clean_at && bytes == clean) clean_delivered = true;
   }
   if (!clean_delivered) {
-    const bool overlapped = std::any_of(spans.begin(), spans.end(), [&](const auto& span) {
+    bool overlapped = std::any_of(spans.begin(), spans.end(), [&](const auto& span) {
       return span.first < clean_at + clean.size() && span.second > clean_at;
     });
+    // A MAVLink 1 frame whose CRC happens to verify over noise and the clean frame's first bytes
+    // is a frame to the parser (found by this harness after 934 461 runs: a 1-in-65 536 match).
+    for (std::size_t at = 0; !overlapped && at < clean_at && byte_wise.stats().v1_frames > 0; ++at) {
+      std::size_t end = 0;
+      overlapped = verified_v1_frame_at(stream, at, end) && end > clean_at;
+    }
     FUZZ_CHECK(overlapped, "resync never loses a clean frame that no delivered frame overlaps");
   }
 
