@@ -6,27 +6,30 @@
 # dialect header at build time. The XML we publish includes the full common.xml; our build
 # resolves that include with docs/mavlink/common_subset.xml, which holds exactly the standard
 # messages we use, field for field.
-find_package(EXPAT REQUIRED)
-# SHA-256 for message signing: nettle keeps its state in the caller's struct (no heap). Found by
-# header and library, not pkg-config, so a build whose pkg-config sees nothing still finds it.
-find_path(NETTLE_INCLUDE_DIR nettle/sha2.h)
-find_library(NETTLE_LIBRARY nettle)
-if(NOT NETTLE_INCLUDE_DIR OR NOT NETTLE_LIBRARY)
-  message(FATAL_ERROR "nettle (SHA-256 for MAVLink signing) was not found: install nettle-dev "
-                      "(cmake/debian-packages.txt; for a cross build the board's nettle-dev:ARCH)")
+#
+# The generator runs on the build machine. A host build builds it; a microcontroller build, which
+# cannot run what it compiles, is given the host build's (DRIFTLESS_MAVGEN, cmake/mcu-build.sh).
+if(DRIFTLESS_MCU)
+  set(DRIFTLESS_MAVGEN "" CACHE FILEPATH "driftless_mavgen built for the build machine (the host build's bin/driftless_mavgen)")
+  if(NOT EXISTS "${DRIFTLESS_MAVGEN}")
+    message(FATAL_ERROR "a microcontroller build needs -DDRIFTLESS_MAVGEN=<host build>/bin/driftless_mavgen "
+                        "(cmake/mcu-build.sh builds it first)")
+  endif()
+  set(driftless_mavgen_command ${DRIFTLESS_MAVGEN})
+  set(driftless_mavgen_depends ${DRIFTLESS_MAVGEN})
+else()
+  find_package(EXPAT REQUIRED)
+  add_executable(driftless_mavgen
+    generator/mavgen_main.cpp
+    generator/xml_reader.cpp
+    generator/layout.cpp
+    generator/header_writer.cpp)
+  target_include_directories(driftless_mavgen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(driftless_mavgen PRIVATE EXPAT::EXPAT)
+  driftless_target_options(driftless_mavgen)
+  set(driftless_mavgen_command driftless_mavgen)
+  set(driftless_mavgen_depends driftless_mavgen)
 endif()
-add_library(driftless_nettle INTERFACE)
-target_include_directories(driftless_nettle INTERFACE ${NETTLE_INCLUDE_DIR})
-target_link_libraries(driftless_nettle INTERFACE ${NETTLE_LIBRARY})
-
-add_executable(driftless_mavgen
-  generator/mavgen_main.cpp
-  generator/xml_reader.cpp
-  generator/layout.cpp
-  generator/header_writer.cpp)
-target_include_directories(driftless_mavgen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(driftless_mavgen PRIVATE EXPAT::EXPAT)
-driftless_target_options(driftless_mavgen)
 
 set(DRIFTLESS_MAVLINK_XML_DIR ${PROJECT_SOURCE_DIR}/docs/mavlink)
 set(DRIFTLESS_MAVLINK_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
@@ -35,11 +38,11 @@ set(DRIFTLESS_MAVLINK_DIALECT_HEADER ${DRIFTLESS_MAVLINK_GENERATED_DIR}/driftles
 add_custom_command(
   OUTPUT ${DRIFTLESS_MAVLINK_DIALECT_HEADER}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${DRIFTLESS_MAVLINK_GENERATED_DIR}/driftless/mavlink
-  COMMAND driftless_mavgen
+  COMMAND ${driftless_mavgen_command}
           --output ${DRIFTLESS_MAVLINK_DIALECT_HEADER}
           --include-override common.xml=${DRIFTLESS_MAVLINK_XML_DIR}/common_subset.xml
           ${DRIFTLESS_MAVLINK_XML_DIR}/driftless.xml
-  DEPENDS driftless_mavgen
+  DEPENDS ${driftless_mavgen_depends}
           ${DRIFTLESS_MAVLINK_XML_DIR}/driftless.xml
           ${DRIFTLESS_MAVLINK_XML_DIR}/common_subset.xml
   COMMENT "Generating MAVLink dialect header from docs/mavlink/driftless.xml"
@@ -50,10 +53,10 @@ add_library(driftless_mavlink
   src/parser.cpp
   src/link_budget.cpp
   src/signing.cpp
+  src/sha256.cpp
   ${DRIFTLESS_MAVLINK_DIALECT_HEADER})
 add_library(driftless::mavlink ALIAS driftless_mavlink)
 target_include_directories(driftless_mavlink PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${DRIFTLESS_MAVLINK_GENERATED_DIR})
-target_link_libraries(driftless_mavlink PUBLIC driftless_nettle)
 driftless_target_options(driftless_mavlink)

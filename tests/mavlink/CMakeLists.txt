@@ -1,6 +1,15 @@
 # MAVLink wire protocol and dialect tests. All test names start with Mavlink.
+# nettle is the oracle of the project's own SHA-256 (test_sha256.cpp). Found by header and
+# library, not pkg-config, so a build whose pkg-config sees nothing still finds it.
+find_path(NETTLE_INCLUDE_DIR nettle/sha2.h)
+find_library(NETTLE_LIBRARY nettle)
+if(NOT NETTLE_INCLUDE_DIR OR NOT NETTLE_LIBRARY)
+  message(FATAL_ERROR "nettle (the SHA-256 the tests check the signing hash against) was not found: install nettle-dev "
+                      "(cmake/debian-test-packages.txt; for a cross build the board's nettle-dev:ARCH)")
+endif()
 driftless_add_gtest(mavlink_tests
   SOURCES
+    test_sha256.cpp
     test_crc.cpp
     test_codec.cpp
     test_known_frames.cpp
@@ -9,9 +18,9 @@ driftless_add_gtest(mavlink_tests
     test_tlog.cpp
     test_link_budget.cpp
     test_signing.cpp
-  LIBS driftless::mavlink driftless::recording
+  LIBS driftless::mavlink driftless::recording ${NETTLE_LIBRARY}
   LABELS mavlink)
-target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${NETTLE_INCLUDE_DIR})
 
 # Independent decoder: node-mavlink must read what our encoder writes. npm installs node-mavlink
 # into the build folder on the first run and reuses it afterwards.

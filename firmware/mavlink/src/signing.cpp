@@ -1,8 +1,8 @@
 #include "driftless/mavlink/signing.hpp"
 
-#include <nettle/sha2.h>
-
 #include <algorithm>
+
+#include "driftless/mavlink/sha256.hpp"
 
 namespace driftless::mav {
 namespace {
@@ -44,13 +44,13 @@ SignatureValue compute_signature(const SigningKey& key, std::span<const std::uin
   std::array<std::uint8_t, 7> link_and_time{};
   link_and_time[0] = link_id;
   for (std::size_t i = 0; i < 6; ++i) link_and_time[1 + i] = static_cast<std::uint8_t>(timestamp >> (8 * i));
-  sha256_ctx ctx;
-  sha256_init(&ctx);
-  sha256_update(&ctx, key.size(), key.data());
-  sha256_update(&ctx, frame_to_crc.size(), frame_to_crc.data());
-  sha256_update(&ctx, link_and_time.size(), link_and_time.data());
+  Sha256 sha;
+  sha.update(key);
+  sha.update(frame_to_crc);
+  sha.update(link_and_time);
+  const Sha256::Digest digest = sha.finish();
   SignatureValue value{};
-  sha256_digest(&ctx, value.size(), value.data());  // nettle truncates to the first bytes asked for
+  std::copy_n(digest.begin(), value.size(), value.begin());  // the first 48 bits
   return value;
 }
 

@@ -5,8 +5,8 @@
 // that it arrived as sent: a frame the CRC-16 passes by chance (about 1 in 65 536 damaged frames)
 // still needs the 48-bit signature to match.
 //
-// Heap-free and free of I/O (nettle's SHA-256 keeps its state in the caller's struct), so the
-// unit signs and checks in its loop with the code the laptop tools use.
+// Heap-free and free of I/O (sha256.hpp keeps its state in the caller's object), so the unit, on
+// a Linux board or a microcontroller, signs and checks in its loop with the code the laptop tools use.
 #include <array>
 #include <cstddef>
 #include <cstdint>
