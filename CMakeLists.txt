@@ -13,6 +13,24 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DriftlessCompileOptions)
 
+# A bare-metal toolchain (cmake/toolchains/arm-none-eabi-m4f.cmake) builds the Cortex-M4F images:
+# the estimator, drivers, firmware core and simulated unit with the microcontroller backends, and
+# nothing that needs an OS (docs/mcu.md).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(DRIFTLESS_MCU ON)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  add_subdirectory(estimator)
+  add_subdirectory(hal)
+  add_subdirectory(sim_hal)
+  add_subdirectory(drivers)
+  add_subdirectory(firmware)
+  return()
+endif()
+set(DRIFTLESS_MCU OFF)
+option(DRIFTLESS_ESTIMATOR_FLOAT
+       "The firmware's estimator in float, as on the microcontroller: a host build whose stream the QEMU test compares the M4F image's with (cmake/mcu-build.sh)"
+       OFF)
+
 option(DRIFTLESS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRIFTLESS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DRIFTLESS_BUILD_FUZZERS

@@ -7,4 +7,10 @@ add_subdirectory(recv)
 add_subdirectory(replay)
 add_subdirectory(report)
 add_subdirectory(calibrate)
-add_subdirectory(bench)
+# The bench scores the double estimator against the truth; a build whose firmware computes in
+# float (the mcu-host twin of the microcontroller image) has no bench.
+if(DRIFTLESS_ESTIMATOR_FLOAT)
+  message(STATUS "driftless: driftless-bench not built: DRIFTLESS_ESTIMATOR_FLOAT (it scores the double estimator)")
+else()
+  add_subdirectory(bench)
+endif()

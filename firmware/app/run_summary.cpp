@@ -10,14 +10,14 @@ namespace {
 constexpr double kDphPerRadps = 180.0 / std::numbers::pi * 3600.0;
 constexpr double kMgPerMps2 = 1000.0 / 9.80665;
 
-void bias_rows(std::string& out, const char* quantity, const est::BiasFilter<double>& filter,
+void bias_rows(std::string& out, const char* quantity, const est::BiasFilter<fw::EstimatorScalar>& filter,
                const std::optional<simboard::FilterBias>& truth, bool gyro) {
   const double scale = gyro ? kDphPerRadps : kMgPerMps2;
   const char* unit = gyro ? "°/h" : "mg";
   for (int s = 0; s < 2; ++s) {
     for (int a = 0; a < 3; ++a) {
-      const double estimate = filter.bias(s)(a) * scale;
-      const double sigma = filter.sigma(s)(a) * scale;
+      const double estimate = static_cast<double>(filter.bias(s)(a)) * scale;
+      const double sigma = static_cast<double>(filter.sigma(s)(a)) * scale;
       if (truth) {
         const auto& t = gyro ? truth->gyro[static_cast<std::size_t>(s)] : truth->accel[static_cast<std::size_t>(s)];
         const double true_value = t(a) * scale;
@@ -32,10 +32,10 @@ void bias_rows(std::string& out, const char* quantity, const est::BiasFilter<dou
 
 }  // namespace
 
-void OutputAverager::on_sample(const fw::StreamSample& sample, const est::EstimatorOutput& out) {
+void OutputAverager::on_sample(const fw::StreamSample& sample, const fw::UnitEstimatorOutput& out) {
   if (sample.input.t_s < from_s_) return;
-  gyro_ += out.gyro_radps;
-  accel_ += out.accel_mps2;
+  gyro_ += out.gyro_radps.cast<double>();
+  accel_ += out.accel_mps2.cast<double>();
   count_ += 1.0;
 }
 

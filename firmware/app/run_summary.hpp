@@ -13,7 +13,7 @@ namespace driftless::app {
 class OutputAverager final : public fw::SampleObserver {
  public:
   explicit OutputAverager(double from_s) : from_s_(from_s) {}
-  void on_sample(const fw::StreamSample& sample, const est::EstimatorOutput& out) override;
+  void on_sample(const fw::StreamSample& sample, const fw::UnitEstimatorOutput& out) override;
   Eigen::Vector3d mean_gyro() const { return count_ > 0 ? Eigen::Vector3d(gyro_ / count_) : Eigen::Vector3d::Zero(); }
   Eigen::Vector3d mean_accel() const { return count_ > 0 ? Eigen::Vector3d(accel_ / count_) : Eigen::Vector3d::Zero(); }
   double count() const { return count_; }

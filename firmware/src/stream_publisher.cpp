@@ -14,7 +14,8 @@ constexpr std::uint64_t kHeartbeatIntervalUsec = 1'000'000;
 constexpr std::uint16_t kHighresTemperatureUpdated = 0x1000;
 constexpr std::uint16_t kHighresFieldsUpdated = 0x003F | kHighresTemperatureUpdated;
 
-std::array<float, 3> to_float3(const Eigen::Vector3d& v) {
+template <typename Scalar>
+std::array<float, 3> to_float3(const est::Vec3T<Scalar>& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
@@ -92,8 +93,8 @@ void StreamPublisher::queue(const Message& message) {
   if (tx_ != nullptr) tx_->push_frame(bytes);
 }
 
-void StreamPublisher::publish_sample(const StreamSample& sample, const est::EstimatorOutput& out,
-                                     const est::Estimator<double>& estimator) {
+void StreamPublisher::publish_sample(const StreamSample& sample, const UnitEstimatorOutput& out,
+                                     const UnitEstimator& estimator) {
   ++samples_seen_;
   if (rates_.highres_decimation > 0 && samples_seen_ % static_cast<std::uint64_t>(rates_.highres_decimation) == 0) {
     mav::msg::HighresImu m;
@@ -149,7 +150,7 @@ HeartbeatIdentity heartbeat_identity(std::uint8_t component_id) {
   return {static_cast<std::uint8_t>(mav::MavType::onboard_controller), static_cast<std::uint8_t>(mav::MavAutopilot::invalid)};
 }
 
-void StreamPublisher::publish_periodic(std::uint64_t now_usec, const est::Estimator<double>& estimator, const UnitHealth& health,
+void StreamPublisher::publish_periodic(std::uint64_t now_usec, const UnitEstimator& estimator, const UnitHealth& health,
                                        const LoopCounters& counters, std::uint16_t last_output_flags) {
   if (now_usec >= next_heartbeat_usec_) {
     next_heartbeat_usec_ = now_usec + kHeartbeatIntervalUsec;

@@ -1,9 +1,9 @@
 #include "driftless/firmware/superloop.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 
 #include "driftless/firmware/as_transmitted.hpp"
 #include "driftless/firmware/device_settings.hpp"
@@ -30,6 +30,18 @@ bool saturated(const std::array<double, 3>& v, double full_scale) {
   }
   return false;
 }
+
+// The start-up error text. printf-style rather than fmt, which a microcontroller build lacks.
+[[gnu::format(printf, 1, 2)]] std::string describe(const char* format, ...) {
+  std::array<char, 512> text{};
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(text.data(), text.size(), format, args);
+  va_end(args);
+  return std::string(text.data(), static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(text.size()) - 1)));
+}
+
+int width(std::string_view text) { return static_cast<int>(text.size()); }
 
 }  // namespace
 
@@ -66,10 +78,11 @@ bool Superloop::start(std::string& error) {
   for (int i = 0; i < 2; ++i) {
     auto& imu = *imu_[static_cast<std::size_t>(i)];
     if (!imu.bring_up(kBringUpTimeout)) {
-      error = fmt::format(
-          "sensor {} (MPU6050 at I2C address 0x{:02x}) did not start: {} (WHO_AM_I read 0x{:02x}, expected 0x68). "
-          "Check its wiring and power, that AD0 is {} for this address, and imu.address{} in the configuration.",
-          i + 1, imu.config().address, drv::to_string(imu.last_fault()), imu.last_who_am_i(),
+      const std::string_view why = drv::to_string(imu.last_fault());
+      error = describe(
+          "sensor %d (MPU6050 at I2C address 0x%02x) did not start: %.*s (WHO_AM_I read 0x%02x, expected 0x68). "
+          "Check its wiring and power, that AD0 is %s for this address, and imu.address%d in the configuration.",
+          i + 1, unsigned{imu.config().address}, width(why), why.data(), unsigned{imu.last_who_am_i()},
           imu.config().address == 0x69 ? "high" : "low", i + 1);
       return false;
     }
@@ -78,9 +91,10 @@ bool Superloop::start(std::string& error) {
   if (outputs[0] == nullptr || outputs[1] == nullptr) {
     pca_.emplace(*board_.i2c, *board_.clock, pca9685_settings(config_));
     if (const drv::Pca9685Status s = pca_->init(); s != drv::Pca9685Status::ok) {
-      error = fmt::format("the servo PWM chip (PCA9685 at I2C address 0x{:02x}) did not start: {}. "
-                          "Check its wiring and servo.pca9685_address.",
-                          config_.servo.pca9685_address, drv::to_string(s));
+      const std::string_view why = drv::to_string(s);
+      error = describe("the servo PWM chip (PCA9685 at I2C address 0x%02x) did not start: %.*s. "
+                       "Check its wiring and servo.pca9685_address.",
+                       unsigned{config_.servo.pca9685_address}, width(why), why.data());
       return false;
     }
     for (std::size_t i = 0; i < 2; ++i) {
@@ -95,8 +109,11 @@ bool Superloop::start(std::string& error) {
     const drv::ServoResult r = servo_[i]->set_angle(initial.command_rad[i]);
     const drv::ServoStatus e = servo_[i]->enable();
     if (!drv::command_applied(r.status) || e != drv::ServoStatus::ok) {
-      error = fmt::format("servo {} could not be commanded: {}. Check servo.pulse_at_*_end_us{}.", i + 1,
-                          drv::to_string(!drv::command_applied(r.status) ? r.status : e), i + 1);
+      const std::string_view why = drv::to_string(!drv::command_applied(r.status) ? r.status : e);
+      // %d, not %zu: newlib's printf is built without the C99 length modifiers.
+      const int servo = static_cast<int>(i) + 1;
+      error = describe("servo %d could not be commanded: %.*s. Check servo.pulse_at_*_end_us%d.", servo, width(why), why.data(),
+                       servo);
       return false;
     }
     scheduled_[i] = initial.command_rad[i];
@@ -364,8 +381,9 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
     if (saturated(m.gyro_radps, sc.gyro_radps_per_lsb * 32767.0) || saturated(m.accel_mps2, sc.accel_mps2_per_lsb * 32767.0))
       flags |= i == 0 ? sample_flags::sensor1_saturated : sample_flags::sensor2_saturated;
   }
-  const est::EstimatorOutput& out = (first != nullptr && second != nullptr) ? estimator_.step(s.input)
-                                    : estimator_.step_single(first != nullptr ? 0 : 1, s.input);
+  const UnitEstimator::Sample input = est::cast_sample<EstimatorScalar>(s.input);
+  const UnitEstimatorOutput& out = (first != nullptr && second != nullptr) ? estimator_.step(input)
+                                   : estimator_.step_single(first != nullptr ? 0 : 1, input);
   if (out.settled[0] && out.settled[1]) flags |= sample_flags::servos_settled;
   s.sample_flags = flags;
   last_output_flags_ = out.flags;

@@ -39,7 +39,7 @@ void expect_no_allocation_per_step(double temperature_coefficient_sigma = -1.0, 
   const double dt = 1.0 / unit.config.sample_rate_hz;
   std::vector<DualImuSampleT<Scalar>> samples;
   for (long k = 0; k < 20000; ++k) {
-    samples.push_back(test::to_scalar<Scalar>(unit.sample(static_cast<double>(k) * dt, dt)));
+    samples.push_back(est::cast_sample<Scalar>(unit.sample(static_cast<double>(k) * dt, dt)));
   }
   Estimator<Scalar> estimator(unit.config);
   const long before = test::allocation_count();

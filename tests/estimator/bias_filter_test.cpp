@@ -20,7 +20,7 @@ void run(SyntheticUnit& unit, Estimator<Scalar>& estimator, double seconds, Each
   const double dt = 1.0 / unit.config.sample_rate_hz;
   const auto steps = static_cast<long>(seconds * unit.config.sample_rate_hz);
   for (long k = 0; k < steps; ++k) {
-    each(k, estimator.step(test::to_scalar<Scalar>(unit.sample(static_cast<double>(k) * dt, dt))));
+    each(k, estimator.step(est::cast_sample<Scalar>(unit.sample(static_cast<double>(k) * dt, dt))));
   }
 }
 

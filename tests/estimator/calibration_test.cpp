@@ -128,7 +128,7 @@ TEST(EstimatorCalibration, FloatBuildAppliesTheSameCalibration) {
   for (int k = 0; k * dt < 200.0; ++k) {
     const DualImuSample s = unit.sample(k * dt);
     const EstimatorOutput& d = in_double.step(s);
-    const EstimatorOutputT<float>& f = in_float.step(test::to_scalar<float>(s));
+    const EstimatorOutputT<float>& f = in_float.step(est::cast_sample<float>(s));
     if (k * dt < 100.0 || !(d.settled[0] && d.settled[1])) continue;
     worst_dph = std::max(worst_dph, (f.gyro_radps.cast<double>() - d.gyro_radps).norm() / kDph);
     worst_mg = std::max(worst_mg, (f.accel_mps2.cast<double>() - d.accel_mps2).norm() / 9.80665e-3);

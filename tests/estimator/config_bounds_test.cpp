@@ -56,7 +56,7 @@ void run_at_bounds(bool largest) {
   Estimator<Scalar> estimator(unit.config);
   const double dt = 1.0 / unit.config.sample_rate_hz;
   for (int k = 0; k < 20'000; ++k) {
-    const auto& out = estimator.step(test::to_scalar<Scalar>(unit.sample(k * dt, dt)));
+    const auto& out = estimator.step(est::cast_sample<Scalar>(unit.sample(k * dt, dt)));
     ASSERT_TRUE(out.gyro_radps.allFinite() && out.accel_mps2.allFinite()) << "sample " << k;
   }
   expect_finite(estimator, largest ? "largest" : "smallest");

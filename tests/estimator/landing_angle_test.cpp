@@ -67,7 +67,7 @@ RunResult run(SyntheticUnit& unit, double seconds, double settled_s = 60.0) {
   long in_window = 0;
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const auto& out = estimator.step(test::to_scalar<Scalar>(unit.sample(t, dt)));
+    const auto& out = estimator.step(est::cast_sample<Scalar>(unit.sample(t, dt)));
     if (t >= settled_s) {
       window_sum += out.accel_mps2.template cast<double>() - unit.specific_force;
       if (++in_window == window) {

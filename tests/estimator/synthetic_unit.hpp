@@ -94,21 +94,6 @@ struct SyntheticUnit {
   std::array<double, 2> last_command_{};
 };
 
-// The same sample in another scalar type (the float build is fed what the double build is).
-template <typename Scalar>
-est::DualImuSampleT<Scalar> to_scalar(const est::DualImuSample& s) {
-  est::DualImuSampleT<Scalar> out;
-  out.t_s = s.t_s;
-  out.sensor2_offset_s = s.sensor2_offset_s;
-  for (std::size_t i = 0; i < 2; ++i) {
-    out.command_rad[i] = static_cast<Scalar>(s.command_rad[i]);
-    out.gyro_radps[i] = s.gyro_radps[i].cast<Scalar>();
-    out.accel_mps2[i] = s.accel_mps2[i].cast<Scalar>();
-    out.temp_c[i] = static_cast<Scalar>(s.temp_c[i]);
-  }
-  return out;
-}
-
 // Datasheet-grade MPU6050 noise, fast schedule: the configuration most tests start from.
 inline est::EstimatorConfig test_config(double rate_hz = 50.0) {
   est::EstimatorConfig c;

@@ -50,7 +50,7 @@ RampResult run_ramp(SyntheticUnit& unit, Estimator<Scalar>& estimator) {
   long nees_count = 0;
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const auto& out = estimator.step(test::to_scalar<Scalar>(unit.sample(t, dt)));
+    const auto& out = estimator.step(est::cast_sample<Scalar>(unit.sample(t, dt)));
     if (k == steps - 1) r.output_rate_error = (out.gyro_radps.template cast<double>() - unit.body_rate).norm();
     if (k > steps / 2 && k % 10 == 0) {
       const auto& f = estimator.gyro_filter();

@@ -8,7 +8,7 @@ target_compile_definitions(firmware_config_tests PRIVATE
 driftless_add_gtest(firmware_loop_tests
   SOURCES superloop_test.cpp sample_clock_test.cpp sample_pairer_test.cpp commands_test.cpp float_rounding_test.cpp link_report_test.cpp
     servo_fault_test.cpp filter_bias_truth_test.cpp field_fault_test.cpp data_ready_edges_test.cpp
-  LIBS driftless::firmware_core driftless::sim_board
+  LIBS driftless::firmware_core driftless::sim_board driftless::unit_config
   LABELS firmware)
 
 driftless_add_gtest(firmware_end_to_end_tests

@@ -37,7 +37,7 @@ struct SimRun : fw::SampleObserver {
     return ok;
   }
   void run_for(double seconds) { board.run_until(*loop, unit.clock().now() + hal::from_seconds(seconds)); }
-  void on_sample(const fw::StreamSample& s, const est::EstimatorOutput& out) override {
+  void on_sample(const fw::StreamSample& s, const fw::UnitEstimatorOutput& out) override {
     if (!keep_samples) return;
     samples.push_back(s);
     outputs.push_back(out);

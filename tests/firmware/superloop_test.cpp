@@ -312,6 +312,19 @@ TEST(FirmwareSuperloop, MissingSensorIsAClearStartError) {
   EXPECT_NE(run.last_error.find("sensor 2"), std::string::npos) << run.last_error;
   EXPECT_NE(run.last_error.find("0x69"), std::string::npos) << run.last_error;
   EXPECT_NE(run.last_error.find("wiring"), std::string::npos) << run.last_error;
+  EXPECT_EQ(run.last_error.rfind("sensor 2 (MPU6050 at I2C address 0x69) did not start: ", 0), 0u) << run.last_error;
+  EXPECT_NE(run.last_error.find("expected 0x68). Check its wiring and power, that AD0 is high for this address, and "
+                                "imu.address2 in the configuration."),
+            std::string::npos)
+      << run.last_error;
+}
+
+TEST(FirmwareSuperloop, MissingPwmChipIsAClearStartError) {
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 1, nullptr,
+             [](sim::SimUnitConfig& unit) { unit.pwm_address = 0x41; });  // nothing answers at 0x40
+  EXPECT_FALSE(run.start());
+  EXPECT_EQ(run.last_error.rfind("the servo PWM chip (PCA9685 at I2C address 0x40) did not start: ", 0), 0u) << run.last_error;
+  EXPECT_NE(run.last_error.find(". Check its wiring and servo.pca9685_address."), std::string::npos) << run.last_error;
 }
 
 TEST(FirmwareSuperloop, BiasEstimatesConvergeOnTheIdealUnit) {

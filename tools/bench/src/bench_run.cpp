@@ -102,7 +102,7 @@ class Scorer final : public fw::SampleObserver {
     }
   }
 
-  void on_sample(const fw::StreamSample& s, const est::EstimatorOutput& out) override {
+  void on_sample(const fw::StreamSample& s, const fw::UnitEstimatorOutput& out) override {
     const double boot_s = hal::to_seconds(loop_->boot_time());
     const sim::TruthSample* truth = nearest_truth(boot_s + s.input.t_s);
     if (truth == nullptr) {  // no truth yet to score against

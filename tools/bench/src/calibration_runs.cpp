@@ -21,7 +21,7 @@ namespace {
 // What driftless-recv would write to raw.csv, sample by sample.
 class RawRecorder final : public fw::SampleObserver {
  public:
-  void on_sample(const fw::StreamSample& s, const est::EstimatorOutput&) override {
+  void on_sample(const fw::StreamSample& s, const fw::UnitEstimatorOutput&) override {
     run::RawRow row;
     row.t_s = s.input.t_s;
     for (std::size_t k = 0; k < 2; ++k) {

@@ -105,7 +105,7 @@ class FaultWatch final : public fw::SampleObserver {
     run_.worst_bias_sigmas = worst;
   }
 
-  void on_sample(const fw::StreamSample& sample, const est::EstimatorOutput& out) override {
+  void on_sample(const fw::StreamSample& sample, const fw::UnitEstimatorOutput& out) override {
     const double t = static_cast<double>(sample.time_usec) / 1e6;
     const std::uint64_t counts = health_counts(loop_);
     const bool abnormal = (out.flags & kAbnormalFlags) != 0;

@@ -33,6 +33,21 @@ struct DualImuSampleT {
   double sensor2_offset_s = 0.0;
 };
 
+// The same sample in another scalar type: a float estimator is fed what the double one is.
+template <typename To, typename From>
+DualImuSampleT<To> cast_sample(const DualImuSampleT<From>& s) {
+  DualImuSampleT<To> out;
+  out.t_s = s.t_s;
+  out.sensor2_offset_s = s.sensor2_offset_s;
+  for (std::size_t i = 0; i < kSensorCount; ++i) {
+    out.command_rad[i] = static_cast<To>(s.command_rad[i]);
+    out.gyro_radps[i] = s.gyro_radps[i].template cast<To>();
+    out.accel_mps2[i] = s.accel_mps2[i].template cast<To>();
+    out.temp_c[i] = static_cast<To>(s.temp_c[i]);
+  }
+  return out;
+}
+
 // Bits of EstimatorOutput::flags; the stream and the CSV files carry them unchanged.
 namespace output_flags {
 inline constexpr std::uint16_t sensor1_used = 1u << 0;     // sensor 1 contributes to the combined output

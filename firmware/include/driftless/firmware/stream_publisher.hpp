@@ -8,6 +8,7 @@
 #include <span>
 
 #include "driftless/estimator/estimator.hpp"
+#include "driftless/firmware/estimator_scalar.hpp"
 #include "driftless/firmware/loop_counters.hpp"
 #include "driftless/firmware/tx_queue.hpp"
 #include "driftless/firmware/unit_config.hpp"
@@ -92,9 +93,9 @@ class StreamPublisher {
 
   // After each estimator step: HIGHRES_IMU, RAW_SAMPLE and (every bias_decimation samples) BIAS,
   // all stamped with the sample's time, so a replay can match them sample for sample.
-  void publish_sample(const StreamSample& sample, const est::EstimatorOutput& out, const est::Estimator<double>& estimator);
+  void publish_sample(const StreamSample& sample, const UnitEstimatorOutput& out, const UnitEstimator& estimator);
   // Called once per loop iteration; sends HEARTBEAT (1 Hz) and STATUS when due.
-  void publish_periodic(std::uint64_t now_usec, const est::Estimator<double>& estimator, const UnitHealth& health,
+  void publish_periodic(std::uint64_t now_usec, const UnitEstimator& estimator, const UnitHealth& health,
                         const LoopCounters& counters, std::uint16_t last_output_flags);
   void publish_command_ack(std::uint16_t command, std::uint8_t result, std::uint8_t target_system,
                            std::uint8_t target_component);

@@ -27,7 +27,7 @@ namespace driftless::fw {
 class SampleObserver {
  public:
   virtual ~SampleObserver() = default;
-  virtual void on_sample(const StreamSample& sample, const est::EstimatorOutput& out) = 0;
+  virtual void on_sample(const StreamSample& sample, const UnitEstimatorOutput& out) = 0;
 };
 
 class Superloop final : public CommandTarget {
@@ -65,7 +65,7 @@ class Superloop final : public CommandTarget {
   bool set_stream_rates(const StreamRates& rates) override;
   StreamRates stream_rates() const override { return publisher_.rates(); }
 
-  const est::Estimator<double>& estimator() const { return estimator_; }
+  const UnitEstimator& estimator() const { return estimator_; }
   const LoopCounters& counters() const { return counters_; }
   const drv::Mpu6050& imu(int sensor) const { return *imu_[static_cast<std::size_t>(sensor)]; }
   const SamplePairer& pairer() const { return pairer_; }
@@ -108,7 +108,7 @@ class Superloop final : public CommandTarget {
   std::optional<drv::Pca9685> pca_;
   std::array<std::unique_ptr<drv::Pca9685PwmOutput>, 2> pca_channel_;
   std::array<std::unique_ptr<drv::Servo>, 2> servo_;
-  est::Estimator<double> estimator_;
+  UnitEstimator estimator_;
   std::array<SampleClock, 2> sample_clock_;
   std::array<DataReadyEdges, 2> edges_;
   SamplePairer pairer_;
