@@ -8,6 +8,10 @@ function(driftless_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
                          -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+  # No fused multiply-add unless the source writes one: GCC contracts a*b+c by default wherever the
+  # target has an FMA (Cortex-M4F, arm64), and a rounding that differs by target would make the
+  # microcontroller's stream differ from the host's for the same seed (tests/mcu).
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12.2 (Debian 12) SLP-vectorizes a double -> float -> double round trip into plain
     # copies on two of three lanes once it is inlined: wrong code, found because the firmware

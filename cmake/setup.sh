@@ -2,7 +2,8 @@
 # One-line set-up for a fresh Debian 12 machine:
 #   bash cmake/setup.sh run    installs what is missing, builds, runs the main job
 #   bash cmake/setup.sh test   installs what is missing, builds, runs the whole test suite, then
-#                              the fuzz harnesses for a bounded time (cmake/fuzz.sh)
+#                              the microcontroller build and its QEMU test (cmake/mcu-build.sh)
+#                              and the fuzz harnesses for a bounded time (cmake/fuzz.sh)
 # (Board builds for arm64/armhf: cmake/cross-build.sh, see docs/hardware.md.)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -23,7 +24,8 @@ else
   cmake --build --preset release -j "$(nproc)"
 fi
 if [[ "$mode" == test ]]; then
-  ctest --preset release  # set -e: the fuzzers run only when every test passed
+  ctest --preset release  # set -e: what follows runs only when every test passed
+  bash cmake/mcu-build.sh  # the Cortex-M4F images, their backends' tests and the image under QEMU
   exec bash cmake/fuzz.sh
 else
   exec bash cmake/main-job.sh build

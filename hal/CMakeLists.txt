@@ -5,6 +5,17 @@ add_library(driftless::hal ALIAS driftless_hal)
 target_include_directories(driftless_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 driftless_target_options(driftless_hal)
 
+# The microcontroller's peripherals (docs/mcu.md), written against a register interface: on the
+# chip volatile accesses at the peripheral's address, on a host a register-level model of it
+# (tests/mcu), so a host build compiles and tests them too.
+add_library(driftless_hal_mcu STATIC src/mcu/cmsdk_uart.cpp)
+add_library(driftless::hal_mcu ALIAS driftless_hal_mcu)
+target_link_libraries(driftless_hal_mcu PUBLIC driftless::hal)
+driftless_target_options(driftless_hal_mcu)
+if(DRIFTLESS_MCU)
+  return()
+endif()
+
 # POSIX: termios serial ports and pseudo-terminals, CLOCK_MONOTONIC.
 add_library(driftless_hal_posix STATIC src/posix/serial_port.cpp src/posix/monotonic_clock.cpp)
 add_library(driftless::hal_posix ALIAS driftless_hal_posix)

@@ -6,3 +6,7 @@ add_library(driftless::sim_hal ALIAS driftless_sim_hal)
 target_include_directories(driftless_sim_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(driftless_sim_hal PUBLIC driftless::hal Eigen3::Eigen)
 driftless_target_options(driftless_sim_hal)
+# Its configuration checks throw; the microcontroller build has exceptions off everywhere else.
+if(DRIFTLESS_MCU)
+  target_compile_options(driftless_sim_hal PRIVATE -fexceptions)
+endif()

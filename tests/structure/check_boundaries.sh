@@ -5,7 +5,8 @@
 #   drivers/    hal only
 #   sim_hal/    hal only: it never sees firmware, drivers or estimator code, and they never see it
 #   firmware/   never a header that lives under tools/; the simulation only in firmware/sim_board/
-#               (the one simulated-board builder) and firmware/app/ (the program that uses it)
+#               (the one simulated-board builder), firmware/app/ (the program that uses it) and
+#               the Cortex-M4F's simulated-unit image (firmware/mcu/sim_image_main.cpp)
 #   firmware/mavlink/  the wire protocol is heap-free and does no I/O (its build-time generator aside)
 #   tools/      the simulation only in tools/bench/, which scores against the truth
 set -u
@@ -50,7 +51,7 @@ forbid estimator "${inc}(iostream|fstream|cstdio|stdio\.h|thread|mutex|chrono|un
 only hal 'hal' "hal/ is the bottom layer"
 only drivers 'drivers|hal' "drivers/ are written only against hal/"
 only sim_hal 'sim_hal|hal' "sim_hal/ never includes firmware, drivers or estimator code"
-forbid firmware "${inc}driftless/sim_hal/" "the firmware loop never sees the simulation" '^firmware/(app|sim_board)/'
+forbid firmware "${inc}driftless/sim_hal/" "the firmware loop never sees the simulation" '^firmware/((app|sim_board)/|mcu/sim_image_main\.cpp$)'
 forbid tools "${inc}driftless/sim_hal/" "laptop tools never see the simulation" '^tools/bench/'
 forbid firmware/mavlink "${inc}(string|vector|map|deque|list|memory|functional|iostream|fstream|sstream|cstdio|fmt/)[>.\"/]" \
   "the MAVLink library is heap-free and does no I/O" '^firmware/mavlink/generator/'

@@ -1,0 +1,39 @@
+# The Cortex-M4F images (docs/mcu.md), built by the microcontroller preset only:
+#   driftless-m4f-sim.elf  the firmware with the simulated unit linked in, for QEMU's mps2-an386:
+#                          streams MAVLink over its UART and ends by itself after its unit time.
+# Start-up code, the allocation counter and the linker scripts are shared by the images.
+set(DRIFTLESS_MCU_SIM_SCENARIO lab CACHE STRING "simulated-unit image: the scenario it runs")
+set(DRIFTLESS_MCU_SIM_PRESET datasheet CACHE STRING "simulated-unit image: the sensor grade")
+set(DRIFTLESS_MCU_SIM_SEED 1 CACHE STRING "simulated-unit image: the seed (as driftless --seed)")
+set(DRIFTLESS_MCU_SIM_SECONDS 60 CACHE STRING "simulated-unit image: seconds of unit time before it ends")
+
+# Objects, not an archive: nothing references the vector table, the linker script keeps it.
+add_library(driftless_mcu_runtime OBJECT startup_m4f.cpp allocation_count.cpp)
+target_include_directories(driftless_mcu_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_options(driftless_mcu_runtime INTERFACE
+  -Wl,--wrap=_malloc_r -Wl,--wrap=_calloc_r -Wl,--wrap=_realloc_r -L${CMAKE_CURRENT_SOURCE_DIR} -nostartfiles)
+driftless_target_options(driftless_mcu_runtime)
+
+# The image formats beside the ELF and its size, after every link.
+function(driftless_mcu_image target linker_script)
+  target_link_options(${target} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script})
+  set_target_properties(${target} PROPERTIES SUFFIX .elf
+    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${linker_script};${CMAKE_CURRENT_SOURCE_DIR}/cortex_m4f_sections.ld")
+  target_link_options(${target} PRIVATE -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map)
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${target}> $<TARGET_FILE_DIR:${target}>/${target}.bin
+    COMMAND ${CMAKE_OBJCOPY} -O ihex $<TARGET_FILE:${target}> $<TARGET_FILE_DIR:${target}>/${target}.hex
+    COMMAND ${CMAKE_SIZE} $<TARGET_FILE:${target}>
+    VERBATIM)
+endfunction()
+
+add_executable(driftless-m4f-sim sim_image_main.cpp semihosting.cpp instruction_meter.cpp)
+target_link_libraries(driftless-m4f-sim PRIVATE driftless_mcu_runtime driftless::sim_board driftless::hal_mcu)
+target_compile_definitions(driftless-m4f-sim PRIVATE
+  DRIFTLESS_MCU_SIM_SCENARIO="${DRIFTLESS_MCU_SIM_SCENARIO}" DRIFTLESS_MCU_SIM_PRESET="${DRIFTLESS_MCU_SIM_PRESET}"
+  DRIFTLESS_MCU_SIM_SEED=${DRIFTLESS_MCU_SIM_SEED} DRIFTLESS_MCU_SIM_SECONDS=${DRIFTLESS_MCU_SIM_SECONDS})
+# Semihosting stdio (newlib's librdimon) for the summary; the UART carries the stream.
+target_link_options(driftless-m4f-sim PRIVATE --specs=rdimon.specs)
+driftless_target_options(driftless-m4f-sim)
+target_compile_options(driftless-m4f-sim PRIVATE -fexceptions)
+driftless_mcu_image(driftless-m4f-sim mps2_an386.ld)
