@@ -105,10 +105,16 @@ int run() {
   std::printf("  heap allocations: %lu while starting, %lu in the loop\n", static_cast<unsigned long>(allocations_at_start),
               static_cast<unsigned long>(allocations_in_loop));
   const double samples = static_cast<double>(std::max<std::uint64_t>(step_meter.steps(), 1));
-  std::printf("  instructions per dual sample (valid under qemu -icount shift=0; %.2f per SysTick tick): "
-              "estimator step %.0f, whole loop without the simulation %.0f; the loop's estimator and its copy %s\n",
-              instructions_per_tick, static_cast<double>(step_meter.ticks()) * instructions_per_tick / samples,
-              static_cast<double>(firmware_ticks) * instructions_per_tick / samples, step_meter.agreed() ? "agreed" : "DISAGREED");
+  if (instructions_per_tick > 0.0) {
+    std::printf("  instructions per dual sample (valid under qemu -icount shift=0; %.2f per SysTick tick): "
+                "estimator step %.0f, whole loop without the simulation %.0f\n",
+                instructions_per_tick, static_cast<double>(step_meter.ticks()) * instructions_per_tick / samples,
+                static_cast<double>(firmware_ticks) * instructions_per_tick / samples);
+  } else {
+    std::printf("  instructions per dual sample: not measured (SysTick did not count; run QEMU with -icount shift=0)\n");
+  }
+  std::printf("  the loop's estimator and its timed copy %s on all %llu samples\n", step_meter.agreed() ? "agreed" : "DISAGREED",
+              static_cast<unsigned long long>(step_meter.steps()));
   std::printf("  heap: %lu bytes taken from the system\n", static_cast<unsigned long>(mallinfo().arena));
   std::printf("  stack: %lu of %lu bytes used\n", static_cast<unsigned long>(mcu::stack_high_water_bytes()),
               static_cast<unsigned long>(mcu::stack_size_bytes()));

@@ -107,7 +107,7 @@ TEST_F(McuQemuImage, RunsItsUnitTimeAndEndsByItself) {
   ASSERT_EQ(qemu_status_, 0) << summary_;
   EXPECT_NE(summary_.find("link drained"), std::string::npos) << summary_;
   EXPECT_NE(summary_.find(", 0 in the loop"), std::string::npos) << "no heap allocation after start-up:\n" << summary_;
-  EXPECT_NE(summary_.find("its copy agreed"), std::string::npos) << summary_;
+  EXPECT_NE(summary_.find("its timed copy agreed"), std::string::npos) << summary_;
   EXPECT_GT(capture_.size(), 100'000u);
 }
 
