@@ -2,8 +2,8 @@
 # gcc-arm-none-eabi, libnewlib-arm-none-eabi and libstdc++-arm-none-eabi-newlib:
 #   cmake --preset mcu -DDRIFTLESS_MAVGEN=build/bin/driftless_mavgen   (cmake/mcu-build.sh does it all)
 # No exceptions, no RTTI; each function and object in its own section so the linker keeps only
-# what the image reaches. The simulated-unit image turns exceptions back on for sim_hal alone
-# (its configuration checks throw; firmware/mcu/CMakeLists.txt).
+# what the image reaches. Exceptions come back on for the simulation alone (sim_hal, sim_board and
+# the simulated-unit image's main: the simulation's configuration checks throw).
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
