@@ -1,6 +1,6 @@
 # driftless-replay: the firmware's estimator run offline on a recording of the raw samples.
 add_executable(driftless-replay src/main.cpp src/replay_run.cpp src/replay_inputs.cpp)
-target_link_libraries(driftless-replay PRIVATE driftless::runfiles driftless::unit_config driftless::estimator driftless::cli fmt::fmt)
+target_link_libraries(driftless-replay PRIVATE driftless::runfiles driftless::unit_config driftless::firmware_core driftless::estimator driftless::cli fmt::fmt)
 driftless_target_options(driftless-replay)
 
 # driftless-pair-recording: a two-sensor replay made from a recording of one real IMU lying still.

@@ -36,7 +36,8 @@ struct Settings {
   bool skip_bad_rows = false;
 };
 
-void print_vector(const char* label, const Eigen::Vector3d& v, double scale, const char* unit) {
+void print_vector(const char* label, const Eigen::Vector3<fw::EstimatorScalar>& estimate, double scale, const char* unit) {
+  const Eigen::Vector3d v = estimate.cast<double>();
   std::printf("  %-22s %+12.3f %+12.3f %+12.3f  %s\n", label, v.x() * scale, v.y() * scale, v.z() * scale, unit);
 }
 

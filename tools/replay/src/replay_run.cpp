@@ -16,8 +16,8 @@ ReplayRun::ReplayRun(const est::EstimatorConfig& config, int bias_every, const s
 void ReplayRun::step(const run::RawRow& row, std::uint64_t sample_index) {
   // As the firmware did: a sample only one sensor delivered goes through step_single.
   const int single = run::single_sensor(row);
-  const est::DualImuSample input = run::estimator_input(row);
-  const est::EstimatorOutput& out = single < 0 ? estimator_.step(input) : estimator_.step_single(single, input);
+  const fw::UnitEstimator::Sample input = est::cast_sample<fw::EstimatorScalar>(run::estimator_input(row));
+  const fw::UnitEstimatorOutput& out = single < 0 ? estimator_.step(input) : estimator_.step_single(single, input);
   corrected_.write(run::corrected_row(out));
   if (sample_index % bias_every_ == 0) bias_.write(run::bias_row(row.t_s, estimator_));
   if (raw_) raw_->write(row);

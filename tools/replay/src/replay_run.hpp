@@ -1,6 +1,7 @@
 #pragma once
-// One offline estimator run: each raw sample goes through est::Estimator<double> exactly as the
-// firmware feeds it, and the results are written as corrected.csv and bias.csv (and raw.csv when
+// One offline estimator run: each raw sample goes through the unit's estimator exactly as the
+// firmware feeds it (in the firmware's own arithmetic: double, or float in the microcontroller
+// build's host twin, preset mcu-host), and the results are written as corrected.csv and bias.csv (and raw.csv when
 // the input was a tlog, so the output folder is a complete run folder for driftless-report).
 #include <array>
 #include <cstdint>
@@ -8,7 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include "driftless/estimator/estimator.hpp"
+#include "driftless/firmware/estimator_scalar.hpp"
 #include "driftless/recording/run_writers.hpp"
 
 namespace driftless::replay {
@@ -25,14 +26,14 @@ class ReplayRun {
 
   [[nodiscard]] std::uint64_t samples() const { return samples_; }
   [[nodiscard]] std::size_t bias_rows() const { return bias_.rows(); }
-  [[nodiscard]] const est::Estimator<double>& estimator() const { return estimator_; }
+  [[nodiscard]] const fw::UnitEstimator& estimator() const { return estimator_; }
   [[nodiscard]] std::optional<double> first_t_s() const { return first_t_s_; }
   [[nodiscard]] double last_t_s() const { return last_t_s_; }
   // Whether either servo command ever changed: without it the biases are not observable.
   [[nodiscard]] bool commands_moved() const { return commands_moved_; }
 
  private:
-  est::Estimator<double> estimator_;
+  fw::UnitEstimator estimator_;
   std::uint64_t bias_every_;
   run::CorrectedWriter corrected_;
   run::BiasWriter bias_;

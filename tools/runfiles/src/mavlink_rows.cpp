@@ -10,7 +10,10 @@ Vec3 widen(const std::array<float, 3>& v) {
   return {static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])};
 }
 
-Vec3 to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+template <typename Scalar>
+Vec3 to_array(const Eigen::Matrix<Scalar, 3, 1>& v) {
+  return {static_cast<double>(v.x()), static_cast<double>(v.y()), static_cast<double>(v.z())};
+}
 
 Eigen::Vector3d to_vector(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
@@ -100,7 +103,8 @@ est::DualImuSample estimator_input(const RawRow& row) {
   return s;
 }
 
-CorrectedRow corrected_row(const est::EstimatorOutput& out) {
+template <typename Scalar>
+CorrectedRow corrected_row(const est::EstimatorOutputT<Scalar>& out) {
   CorrectedRow row;
   row.t_s = out.t_s;
   row.gyro_radps = to_array(out.gyro_radps);
@@ -109,7 +113,8 @@ CorrectedRow corrected_row(const est::EstimatorOutput& out) {
   return row;
 }
 
-BiasRow bias_row(double t_s, const est::Estimator<double>& estimator) {
+template <typename Scalar>
+BiasRow bias_row(double t_s, const est::Estimator<Scalar>& estimator) {
   BiasRow row;
   row.t_s = t_s;
   for (int i = 0; i < 2; ++i) {
@@ -121,5 +126,10 @@ BiasRow bias_row(double t_s, const est::Estimator<double>& estimator) {
   }
   return row;
 }
+
+template CorrectedRow corrected_row(const est::EstimatorOutputT<double>&);
+template CorrectedRow corrected_row(const est::EstimatorOutputT<float>&);
+template BiasRow bias_row(double, const est::Estimator<double>&);
+template BiasRow bias_row(double, const est::Estimator<float>&);
 
 }  // namespace driftless::run

@@ -16,8 +16,16 @@ namespace driftless::run {
 [[nodiscard]] CorrectedRow corrected_row(const mav::msg::HighresImu& m, std::uint16_t flags);
 
 [[nodiscard]] est::DualImuSample estimator_input(const RawRow& row);
-[[nodiscard]] CorrectedRow corrected_row(const est::EstimatorOutput& out);
+// For the double estimator and the float one of the microcontroller build alike.
+template <typename Scalar>
+[[nodiscard]] CorrectedRow corrected_row(const est::EstimatorOutputT<Scalar>& out);
 // The estimates held by the estimator right now, stamped t_s.
-[[nodiscard]] BiasRow bias_row(double t_s, const est::Estimator<double>& estimator);
+template <typename Scalar>
+[[nodiscard]] BiasRow bias_row(double t_s, const est::Estimator<Scalar>& estimator);
+
+extern template CorrectedRow corrected_row(const est::EstimatorOutputT<double>&);
+extern template CorrectedRow corrected_row(const est::EstimatorOutputT<float>&);
+extern template BiasRow bias_row(double, const est::Estimator<double>&);
+extern template BiasRow bias_row(double, const est::Estimator<float>&);
 
 }  // namespace driftless::run
