@@ -18,15 +18,16 @@ template <typename Scalar, bool T, bool L>
 void FixedBiasFilter<Scalar, T, L>::reset() {
   const auto bias_variance = static_cast<Scalar>(config_.initial_sigma * config_.initial_sigma);
   x_.setZero();
-  p_.setZero();
-  p_.diagonal().template segment<6>(kBiasOffset).setConstant(bias_variance);
+  State variance = State::Zero();
+  variance.template segment<6>(kBiasOffset).setConstant(bias_variance);
   if constexpr (T) {
-    p_.diagonal().template segment<6>(kCoefficientOffset).setConstant(
+    variance.template segment<6>(kCoefficientOffset).setConstant(
         static_cast<Scalar>(config_.temperature_coefficient_sigma * config_.temperature_coefficient_sigma));
   }
   if constexpr (L) {
-    for (int i = 0; i < kSensorCount; ++i) p_(landing_offset(i), landing_offset(i)) = landing_variance_[static_cast<std::size_t>(i)];
+    for (int i = 0; i < kSensorCount; ++i) variance(landing_offset(i)) = landing_variance_[static_cast<std::size_t>(i)];
   }
+  p_.set_diagonal(variance);
   // A new reference with the coefficients forgotten: b alone is the bias at the next reading.
   have_reference_ = {false, false};
   delta_t_ = {Scalar(0), Scalar(0)};
@@ -60,19 +61,27 @@ void FixedBiasFilter<Scalar, T, L>::predict(Scalar dt_s) {
     if (config_.bias_correlation_time_s > 0.0) {
       const auto tau = static_cast<Scalar>(config_.bias_correlation_time_s);
       const Scalar phi = std::exp(-dt_s / tau);
-      const Scalar steady_variance = k * k * tau / Scalar(2);
-      x_.template segment<3>(first) *= phi;
-      p_.template middleRows<3>(first) *= phi;
-      p_.template middleCols<3>(first) *= phi;
       // 1 − φ² as −expm1(−2·dt/τ): in float, φ rounds to 1 for τ beyond a few hours at 1 kHz.
-      p_.diagonal().template segment<3>(first).array() += steady_variance * -std::expm1(Scalar(-2) * dt_s / tau);
+      const Scalar added = k * k * tau / Scalar(2) * -std::expm1(Scalar(-2) * dt_s / tau);
+      x_.template segment<3>(first) *= phi;
+      for (int i = first; i < first + 3; ++i) {
+        // Below this the bias has forgotten its past: the factor's 1/φ would only overflow.
+        constexpr Scalar kSmallestDecay = Scalar(1e-6);
+        if (phi >= kSmallestDecay) {
+          p_.scale(i, phi);
+          p_.add_variance(i, added);
+        } else {
+          x_(i) = Scalar(0);
+          p_.renew(i, added);
+        }
+      }
     } else {
-      p_.diagonal().template segment<3>(first).array() += k * k * dt_s;
+      for (int i = first; i < first + 3; ++i) p_.add_variance(i, k * k * dt_s);
     }
   }
   if constexpr (T) {
     const auto walk = static_cast<Scalar>(config_.temperature_coefficient_walk);
-    p_.diagonal().template segment<6>(kCoefficientOffset).array() += walk * walk * dt_s;
+    for (int i = kCoefficientOffset; i < kCoefficientOffset + 6; ++i) p_.add_variance(i, walk * walk * dt_s);
   }
 }
 
@@ -81,9 +90,7 @@ void FixedBiasFilter<Scalar, T, L>::renew_landing(int sensor) {
   if constexpr (L) {
     const int i = landing_offset(sensor);
     x_(i) = Scalar(0);
-    p_.row(i).setZero();
-    p_.col(i).setZero();
-    p_(i, i) = landing_variance_[static_cast<std::size_t>(sensor)];
+    p_.renew(i, landing_variance_[static_cast<std::size_t>(sensor)]);
   } else {
     static_cast<void>(sensor);
   }
@@ -106,8 +113,8 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
   // The de-rotation already used δ̂, so the landing states predict no difference of their own.
   const Vec3 innovation =
       difference - h.template leftCols<kLandingOffset>() * x_.template head<kLandingOffset>();
-  const Eigen::Matrix<Scalar, kStates, 3> pht = p_ * h.transpose();
-  Mat3 s = h * pht;
+  const Jacobian hu = p_.times_u(h);
+  Mat3 s = hu * p_.d().asDiagonal() * hu.transpose();
   s.diagonal().array() += measurement_variance_;
   const Eigen::LLT<Mat3> s_llt(s);
   BiasUpdate result;
@@ -129,17 +136,7 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
     return result;
   }
 
-  // K = P Hᵀ S⁻¹, then the Joseph form (I−KH)P(I−KH)ᵀ + KRKᵀ keeps P symmetric positive
-  // definite under rounding. I−KH is never formed: A = P − K(HP) and A(I−KH)ᵀ = A − (AHᵀ)Kᵀ are
-  // products through the 3-wide measurement (3N² multiplications each, not N³).
-  const Eigen::Matrix<Scalar, kStates, 3> gain = s_llt.solve(pht.transpose()).transpose();
-  x_.noalias() += gain * innovation;
-  Covariance joseph = p_;
-  joseph.noalias() -= gain * pht.transpose();  // HP = (PHᵀ)ᵀ, P being symmetric
-  const Eigen::Matrix<Scalar, kStates, 3> aht = joseph * h.transpose();
-  joseph.noalias() -= aht * gain.transpose();
-  joseph.noalias() += measurement_variance_ * (gain * gain.transpose());
-  p_ = Scalar(0.5) * (joseph + joseph.transpose());
+  apply_axes(h, innovation, measurement_variance_);
 
   ++accepted_;
   consecutive_rejections_ = 0;
@@ -148,8 +145,22 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
 }
 
 template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::apply_axes(const Jacobian& h, const Vec3& innovation, Scalar variance) {
+  // With independent noise per axis, three scalar updates in turn are the vector update; each
+  // axis's innovation is taken against the state the axes before it have moved.
+  State change = State::Zero();
+  for (int axis = 0; axis < 3; ++axis) {
+    const Scalar remaining = innovation(axis) - (h.row(axis) * change).value();
+    Scalar innovation_variance = Scalar(0);
+    const State gain = p_.update(h.row(axis), variance, innovation_variance);
+    change += gain * remaining;
+  }
+  x_ += change;
+}
+
+template <typename Scalar, bool T, bool L>
 void FixedBiasFilter<Scalar, T, L>::widen_biases(Scalar sigma) {
-  p_.diagonal().template segment<6>(kBiasOffset).array() += sigma * sigma;
+  for (int i = kBiasOffset; i < kBiasOffset + 6; ++i) p_.add_variance(i, sigma * sigma);
   consecutive_rejections_ = 0;
   ++recoveries_;
 }
@@ -157,21 +168,21 @@ void FixedBiasFilter<Scalar, T, L>::widen_biases(Scalar sigma) {
 template <typename Scalar, bool T, bool L>
 void FixedBiasFilter<Scalar, T, L>::observe_landing(const Vec3& residual, const LandingColumns& columns, const Mat3& noise) {
   if constexpr (L) {
+    // Whitened by the noise's Cholesky factor L (residual and rows times L⁻¹), the noise is I and
+    // the axes can go in one after another; the gate's residualᵀS⁻¹residual is unchanged by it.
+    const Eigen::LLT<Mat3> noise_llt(noise);
+    if (noise_llt.info() != Eigen::Success) return;
     Jacobian h = Jacobian::Zero();
     h.template rightCols<kSensorCount>() = columns;
-    const Eigen::Matrix<Scalar, kStates, 3> pht = p_ * h.transpose();
-    Mat3 s = h * pht + noise;
+    const Jacobian h_white = noise_llt.matrixL().solve(h);
+    const Vec3 residual_white = noise_llt.matrixL().solve(residual);
+    const Jacobian hu = p_.times_u(h_white);
+    Mat3 s = hu * p_.d().asDiagonal() * hu.transpose();
+    s.diagonal().array() += Scalar(1);
     const Eigen::LLT<Mat3> s_llt(s);
     if (s_llt.info() != Eigen::Success) return;
-    if (!(residual.dot(s_llt.solve(residual)) <= config_.gate_chi2)) return;
-    const Eigen::Matrix<Scalar, kStates, 3> gain = s_llt.solve(pht.transpose()).transpose();
-    x_.noalias() += gain * residual;
-    Covariance joseph = p_;
-    joseph.noalias() -= gain * pht.transpose();
-    const Eigen::Matrix<Scalar, kStates, 3> aht = joseph * h.transpose();
-    joseph.noalias() -= aht * gain.transpose();
-    joseph.noalias() += gain * noise * gain.transpose();
-    p_ = Scalar(0.5) * (joseph + joseph.transpose());
+    if (!(residual_white.dot(s_llt.solve(residual_white)) <= config_.gate_chi2)) return;
+    apply_axes(h_white, residual_white, Scalar(1));
   } else {
     static_cast<void>(residual);
     static_cast<void>(columns);
@@ -199,10 +210,11 @@ typename FixedBiasFilter<Scalar, T, L>::Vec6 FixedBiasFilter<Scalar, T, L>::stat
 template <typename Scalar, bool T, bool L>
 typename FixedBiasFilter<Scalar, T, L>::Mat6 FixedBiasFilter<Scalar, T, L>::covariance() const {
   if constexpr (T) {
-    const BiasMap t = current_bias_map();
-    return t * p_ * t.transpose();
+    return p_.projected(current_bias_map());
   } else {
-    return p_.template topLeftCorner<6, 6>();
+    BiasMap t = BiasMap::Zero();
+    t.template leftCols<6>().setIdentity();
+    return p_.projected(t);
   }
 }
 
@@ -220,15 +232,19 @@ template <typename Scalar, bool T, bool L>
 typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::sigma(int sensor) const {
   const int b = bias_offset(sensor);
   if constexpr (T) {
-    // var(b + kΔT) = P_bb + 2ΔT·P_bk + ΔT²·P_kk, per axis.
+    // var(b + kΔT) per axis: (e_b + ΔT·e_k)·U, squared and weighted by D, is two rows of U.
     const Scalar dt = delta_t_[static_cast<std::size_t>(sensor)];
     const int k = coefficient_offset(sensor);
     Vec3 variance;
-    for (int axis = 0; axis < 3; ++axis)
-      variance(axis) = p_(b + axis, b + axis) + Scalar(2) * dt * p_(b + axis, k + axis) + dt * dt * p_(k + axis, k + axis);
-    return variance.cwiseMax(Scalar(0)).cwiseSqrt();
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Matrix<Scalar, 1, kStates> row = p_.u().row(b + axis) + dt * p_.u().row(k + axis);
+      variance(axis) = (row.array().square() * p_.d().transpose().array()).sum();
+    }
+    return variance.cwiseSqrt();
   } else {
-    return p_.diagonal().template segment<3>(b).cwiseSqrt();
+    Vec3 variance;
+    for (int axis = 0; axis < 3; ++axis) variance(axis) = p_.variance(b + axis);
+    return variance.cwiseSqrt();
   }
 }
 
@@ -245,7 +261,8 @@ typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::temp
 template <typename Scalar, bool T, bool L>
 typename FixedBiasFilter<Scalar, T, L>::Vec3 FixedBiasFilter<Scalar, T, L>::temperature_coefficient_sigma(int sensor) const {
   if constexpr (T) {
-    return p_.diagonal().template segment<3>(coefficient_offset(sensor)).cwiseSqrt();
+    const int k = coefficient_offset(sensor);
+    return Vec3(p_.variance(k), p_.variance(k + 1), p_.variance(k + 2)).cwiseSqrt();
   } else {
     static_cast<void>(sensor);
     return Vec3::Zero();
@@ -261,7 +278,7 @@ Scalar FixedBiasFilter<Scalar, T, L>::landing_angle(int sensor) const {
 
 template <typename Scalar, bool T, bool L>
 Scalar FixedBiasFilter<Scalar, T, L>::landing_sigma(int sensor) const {
-  if constexpr (L) return std::sqrt(std::max(p_(landing_offset(sensor), landing_offset(sensor)), Scalar(0)));
+  if constexpr (L) return std::sqrt(p_.variance(landing_offset(sensor)));
   static_cast<void>(sensor);
   return Scalar(0);
 }

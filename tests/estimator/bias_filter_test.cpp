@@ -198,6 +198,52 @@ void expect_spd_over(long steps) {
 TEST(EstimatorBiasFilter, CovarianceStaysSymmetricPositiveDefiniteOverAMillionSteps) { expect_spd_over<double>(1'000'000); }
 TEST(EstimatorBiasFilter, FloatCovarianceStaysSymmetricPositiveDefinite) { expect_spd_over<float>(200'000); }
 
+// From the turn-on prior (0.35 rad/s per bias) through a long first dwell, where only the
+// difference of the two sensors' biases is seen and P's eigenvalues soon span 1e-1 to 1e-9:
+// single precision must follow double. With P held as a matrix it did not: its smallest
+// eigenvalue went negative within seconds, every later sample was gated and the estimate ran off
+// (the flight divergence of docs/mcu.md).
+TEST(EstimatorBiasFilter, FloatFollowsDoubleFromTheTurnOnPriorThroughALongFirstDwell) {
+  BiasFilterConfig config;  // the gyro's defaults: 12 states with the temperature coefficients
+  constexpr double kDt = 0.005;
+  BiasFilter<double> reference(config, kDt, {0.0, 0.0});
+  BiasFilter<float> single(config, kDt, {0.0, 0.0});
+  ASSERT_TRUE(single.has_temperature_coefficients());
+  const Geometry g;
+  const std::array<Eigen::Vector3d, 2> bias{Eigen::Vector3d(0.011, -0.023, 0.007), Eigen::Vector3d(-0.004, 0.017, 0.029)};
+  const double noise = std::sqrt(2.0) * config.noise_density[0] / std::sqrt(kDt);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  for (long k = 0; k < 40'000; ++k) {
+    // 20 s in the first state, then 5 s per state.
+    const long dwell = k < 4000 ? 0 : 1 + (k - 4000) / 1000;
+    const auto& signs = kStateSigns[static_cast<std::size_t>(dwell % 4)];
+    const Eigen::Matrix3d r1 = sensor_to_body<double>(g, 0, signs[0] * 1.5707963267948966);
+    const Eigen::Matrix3d r2 = sensor_to_body<double>(g, 1, signs[1] * 1.5707963267948966);
+    const Eigen::Vector3d y = r1 * bias[0] - r2 * bias[1] + noise * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+    reference.predict(kDt);
+    single.predict(static_cast<float>(kDt));
+    for (int i = 0; i < 2; ++i) {
+      reference.observe_temperature(i, 25.0);
+      single.observe_temperature(i, 25.0f);
+    }
+    reference.update(y, r1, r2);
+    single.update(y.cast<float>(), r1.cast<float>(), r2.cast<float>());
+    if (k % 500 != 0 && k != 39'999) continue;
+    // A sample right at the gate may go either way in float; more than a few means divergence.
+    ASSERT_LE(single.rejected_updates(), reference.rejected_updates() + 2) << "step " << k;
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d sigma = reference.sigma(i);
+      const Eigen::Vector3d sigma_float = single.sigma(i).cast<double>();
+      const Eigen::Vector3d error = single.bias(i).cast<double>() - reference.bias(i);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_NEAR(sigma_float(a), sigma(a), 0.02 * sigma(a)) << "step " << k << " sensor " << i + 1 << " axis " << a;
+        ASSERT_LT(std::abs(error(a)), 0.05 * sigma(a)) << "step " << k << " sensor " << i + 1 << " axis " << a;
+      }
+    }
+  }
+}
+
 TEST(EstimatorBiasFilter, GaussMarkovDecaysStateAndBoundsVariance) {
   BiasFilterConfig config;
   config.bias_random_walk = {1e-3, 1e-3};

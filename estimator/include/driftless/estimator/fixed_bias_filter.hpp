@@ -23,6 +23,7 @@
 
 #include "driftless/estimator/bias_filter_config.hpp"
 #include "driftless/estimator/types.hpp"
+#include "driftless/estimator/ud_factor.hpp"
 
 namespace driftless::est {
 
@@ -45,7 +46,6 @@ class FixedBiasFilter {
   using Vec6 = Vec6T<Scalar>;
   using Mat6 = Mat6T<Scalar>;
   using State = Eigen::Matrix<Scalar, kStates, 1>;
-  using Covariance = Eigen::Matrix<Scalar, kStates, kStates>;
   using Jacobian = Eigen::Matrix<Scalar, 3, kStates>;
   using BiasMap = Eigen::Matrix<Scalar, 6, kStates>;
   using LandingColumns = Eigen::Matrix<Scalar, 3, kSensorCount>;
@@ -99,12 +99,16 @@ class FixedBiasFilter {
   // Maps the 12-state to the current biases: [I₆, diag(ΔT1·I₃, ΔT2·I₃)].
   BiasMap current_bias_map() const
     requires TemperatureCoefficients;
+  // The accepted measurement h·x + n, n of variance `variance` on each axis independently.
+  void apply_axes(const Jacobian& h, const Vec3& innovation, Scalar variance);
 
   BiasFilterConfig config_;
   Scalar measurement_variance_;
   std::array<Scalar, kSensorCount> landing_variance_;
   State x_;
-  Covariance p_;
+  // P as U·D·Uᵀ (ud_factor.hpp): in single precision P itself loses its positive definiteness.
+  // The biases come first, the states that receive process noise on every sample.
+  UdFactor<Scalar, kStates> p_;
   std::array<bool, kSensorCount> have_reference_{};
   std::array<Scalar, kSensorCount> reference_c_{};
   std::array<Scalar, kSensorCount> delta_t_{};
