@@ -8,7 +8,9 @@ driftless_target_options(driftless_hal)
 # The microcontroller's peripherals (docs/mcu.md), written against a register interface: on the
 # chip volatile accesses at the peripheral's address, on a host a register-level model of it
 # (tests/mcu), so a host build compiles and tests them too.
-add_library(driftless_hal_mcu STATIC src/mcu/cmsdk_uart.cpp)
+add_library(driftless_hal_mcu STATIC src/mcu/cmsdk_uart.cpp
+  src/mcu/stm32_timer_clock.cpp src/mcu/stm32_exti_input.cpp src/mcu/stm32_usart_dma.cpp src/mcu/stm32_i2c.cpp
+  src/mcu/stm32f4_system.cpp)
 add_library(driftless::hal_mcu ALIAS driftless_hal_mcu)
 target_link_libraries(driftless_hal_mcu PUBLIC driftless::hal)
 driftless_target_options(driftless_hal_mcu)

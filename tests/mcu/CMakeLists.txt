@@ -2,7 +2,7 @@
 # (every host build), and, when a microcontroller build's images are named, the simulated-unit
 # image under QEMU against this build's frames (cmake/mcu-build.sh configures that build).
 driftless_add_gtest(mcu_backend_tests
-  SOURCES cmsdk_uart_model.cpp cmsdk_uart_test.cpp
+  SOURCES cmsdk_uart_model.cpp cmsdk_uart_test.cpp stm32_models.cpp stm32_backend_test.cpp
   LIBS driftless::hal_mcu
   LABELS mcu)
 

@@ -13,6 +13,14 @@ class Registers {
   virtual void write(std::uint32_t offset, std::uint32_t value) = 0;
 };
 
+// A bus master's registers (a DMA controller): also the address under which it sees a buffer in
+// memory. On the chip that is the buffer's own address; a host model hands out addresses of its
+// own and finds the buffer again by them.
+class BusMasterRegisters : public Registers {
+ public:
+  virtual std::uint32_t bus_address(const void* memory) = 0;
+};
+
 class MemoryMappedRegisters final : public Registers {
  public:
   explicit MemoryMappedRegisters(std::uintptr_t base) : base_(base) {}
@@ -23,6 +31,19 @@ class MemoryMappedRegisters final : public Registers {
 
  private:
   std::uintptr_t base_;
+};
+
+class MemoryMappedBusMaster final : public BusMasterRegisters {
+ public:
+  explicit MemoryMappedBusMaster(std::uintptr_t base) : registers_(base) {}
+  std::uint32_t read(std::uint32_t offset) override { return registers_.read(offset); }
+  void write(std::uint32_t offset, std::uint32_t value) override { registers_.write(offset, value); }
+  std::uint32_t bus_address(const void* memory) override {
+    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(memory));
+  }
+
+ private:
+  MemoryMappedRegisters registers_;
 };
 
 }  // namespace driftless::hal::mcu
