@@ -1,12 +1,14 @@
-/* The sections of a Cortex-M4F image, after the MEMORY regions FLASH and RAM and STACK_SIZE of the
-   board's script: vector table first in flash, code and constants, .data loaded from flash and
+/* The sections of a Cortex-M4F image, after the MEMORY regions VECTORS (where the processor finds
+   its vector table at reset; an alias of FLASH where nothing lies between), FLASH and RAM and
+   STACK_SIZE of the board's script: vector table first (the processor's sixteen entries, then the
+   chip's interrupts, if the image has them), code and constants, .data loaded from flash and
    copied by the reset handler, .bss zeroed by it, then the heap (start-up allocations only) up to
    the stack, which fills the top of RAM and is painted at reset for its high-water mark. */
 ENTRY(Reset_Handler)
 
 SECTIONS
 {
-  .isr_vector : { KEEP(*(.isr_vector)) } > FLASH
+  .isr_vector : { KEEP(*(.isr_vector)) KEEP(*(.isr_vector.irq)) } > VECTORS
 
   .text :
   {
