@@ -5,7 +5,7 @@
 include(GNUInstallDirs)
 
 set(_driftless_programs driftless driftless-recv driftless-replay driftless-pair-recording driftless-report driftless-allan
-                        driftless-calibrate)
+                        driftless-calibrate driftless-calibration-page)
 foreach(program ${_driftless_programs})
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -13,7 +13,7 @@ add_subdirectory(mavlink)
 # The superloop and everything it composes, written only against hal/ interfaces: the same
 # library on a host and on the microcontroller, whose estimator computes in float.
 add_library(driftless_firmware_core STATIC
-  src/command_handler.cpp src/data_ready_edges.cpp src/device_settings.cpp src/sample_pairer.cpp src/stream_publisher.cpp
+  src/calibration_page.cpp src/command_handler.cpp src/data_ready_edges.cpp src/device_settings.cpp src/sample_pairer.cpp src/stream_publisher.cpp
   src/superloop.cpp src/tx_queue.cpp)
 add_library(driftless::firmware_core ALIAS driftless_firmware_core)
 target_include_directories(driftless_firmware_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -85,6 +85,36 @@
         <description>A bias filter's innovations carry a lasting mean (their whitened exponentially weighted mean over 2 s is beyond chi-square 50): a bias stepped, e.g. after a shock. At the alarm the filter widens its bias sigma by about the step (step_detector.widen, and filter_recovered is set) and re-acquires it within seconds; until the flag clears the output's bias error may be larger than its sigma says.</description>
       </entry>
     </enum>
+    <enum name="DRIFTLESS_CALIBRATION_PAGE">
+      <description>What became of a board's calibration page in flash at start (firmware/include/driftless/firmware/calibration_page.hpp); a refused page leaves the unit uncalibrated.</description>
+      <entry value="0" name="DRIFTLESS_CALIBRATION_PAGE_NOT_USED">
+        <description>This unit keeps no calibration page (a Linux board, the simulated unit): its calibration is a file.</description>
+      </entry>
+      <entry value="1" name="DRIFTLESS_CALIBRATION_PAGE_LOADED">
+        <description>The page's calibration is in use (calibration_id is its id).</description>
+      </entry>
+      <entry value="2" name="DRIFTLESS_CALIBRATION_PAGE_ERASED">
+        <description>The page was never written: the unit runs uncalibrated.</description>
+      </entry>
+      <entry value="3" name="DRIFTLESS_CALIBRATION_PAGE_BAD_MAGIC">
+        <description>Refused: the page does not hold a calibration page.</description>
+      </entry>
+      <entry value="4" name="DRIFTLESS_CALIBRATION_PAGE_BAD_VERSION">
+        <description>Refused: a page format version this firmware does not read.</description>
+      </entry>
+      <entry value="5" name="DRIFTLESS_CALIBRATION_PAGE_BAD_LENGTH">
+        <description>Refused: the length does not fit the page or the format.</description>
+      </entry>
+      <entry value="6" name="DRIFTLESS_CALIBRATION_PAGE_BAD_CRC">
+        <description>Refused: the CRC does not match (the page is damaged).</description>
+      </entry>
+      <entry value="7" name="DRIFTLESS_CALIBRATION_PAGE_BAD_VALUES">
+        <description>Refused: a value is not finite.</description>
+      </entry>
+      <entry value="8" name="DRIFTLESS_CALIBRATION_PAGE_ID_MISMATCH">
+        <description>Refused: the stored calibration id is not the id of the values.</description>
+      </entry>
+    </enum>
     <enum name="DRIFTLESS_SCHEDULE_STATE">
       <description>The four-state rotation schedule (theta1, theta2); the schedule runs 0, 1, 2, 3, 0, ...</description>
       <entry value="0" name="DRIFTLESS_SCHEDULE_STATE_MINUS_MINUS">
@@ -184,6 +214,7 @@
       <field type="uint32_t" name="data_ready_spurious">Data-ready edges off the sample grid, which no sample raised (crosstalk, a loose wire); ignored.</field>
       <field type="uint32_t" name="clock_steps">Times the unit's clock jumped ahead or went back against its sensors' sampling; the stream's time was re-based so that it runs on evenly.</field>
       <field type="uint32_t[2]" name="samples_timed_by_read">Samples, per sensor, whose instant no data-ready edge gave (an edge while the chip latched its FIFO count, a missing edge, a dead line): timed from the FIFO read alone, up to a period off. A couple of per cent on a healthy line; all of them on a dead one.</field>
+      <field type="uint8_t" name="calibration_page" enum="DRIFTLESS_CALIBRATION_PAGE">What became of the board's calibration page at start; 0 on a unit that keeps none.</field>
     </message>
   </messages>
 </mavlink>

@@ -6,11 +6,14 @@
 //   USART1 (PA9 TX, PA10 RX) with DMA2 streams 7 and 2: the MAVLink link at the configuration's baud
 // The core runs at 168 MHz from an 8 MHz crystal (DRIFTLESS_BOARD_HSE_HZ; without one it stays on
 // the 16 MHz internal oscillator, and the divider rounds the baud rate to what that allows). The
-// configuration is the built-in one (firmware/include/driftless/firmware/unit_config.hpp),
-// uncalibrated; docs/mcu.md says how to wire, flash and receive.
+// configuration is the built-in one (firmware/include/driftless/firmware/unit_config.hpp); the
+// calibration comes from the page in flash sector 1 (driftless-calibration-page writes it), and
+// the stream's DRIFTLESS_STATUS.calibration_page says whether it was loaded or why it was refused
+// (the unit then runs uncalibrated). docs/mcu.md says how to wire, flash and receive.
 #include <optional>
 #include <string>
 
+#include "driftless/firmware/calibration_page.hpp"
 #include "driftless/firmware/superloop.hpp"
 #include "driftless/hal/mcu/stm32_exti_input.hpp"
 #include "driftless/hal/mcu/stm32_i2c.hpp"
@@ -19,6 +22,11 @@
 #include "driftless/hal/mcu/stm32f4_registers.hpp"
 #include "driftless/hal/mcu/stm32f4_system.hpp"
 #include "mcu_runtime.hpp"
+
+extern "C" {
+extern const std::uint8_t __config_page_start[];
+extern const std::uint8_t __config_page_size[];  // its address is the size (stm32f4_board.ld)
+}
 
 namespace {
 
@@ -95,6 +103,8 @@ int main() {
 
   fw::UnitConfig config;
   config.calibration.allow_uncalibrated = true;
+  const fw::CalibrationPageState page = fw::apply_calibration_page(
+      std::span<const std::uint8_t>(__config_page_start, reinterpret_cast<std::uintptr_t>(__config_page_size)), config.estimator);
   static MemoryMappedRegisters usart1(f4::base::usart1);
   static MemoryMappedBusMaster dma2(f4::base::dma2);
   static hal::mcu::Stm32UsartDma link({usart1, dma2, nvic, static_cast<std::uint32_t>(f4::base::usart1 + f4::usart::dr)}, {},
@@ -103,6 +113,7 @@ int main() {
 
   const fw::Board board{.i2c = &bus, .clock = &clock, .data_ready = {&data_ready1, &data_ready2}, .link = &link};
   fw::Superloop& loop = g_loop.emplace(board, config);
+  loop.set_calibration_page(page);
   // Sensors still powering up, or not wired: try again every second until they answer.
   std::string error;
   while (!loop.start(error)) clock.sleep_until(clock.now() + hal::kNsPerSecond);

@@ -186,6 +186,7 @@ void StreamPublisher::publish_periodic(std::uint64_t now_usec, const UnitEstimat
     m.rx_unauthenticated_commands = health.rx_unauthenticated_commands;
     m.starts = health.starts;
     m.unclean_starts = health.unclean_starts;
+    m.calibration_page = health.calibration_page;
     m.servo_errors = counters.servo_errors;
     m.pwm_i2c_errors = health.pwm_i2c_errors;
     m.pwm_restarts = counters.pwm_restarts;

@@ -416,6 +416,7 @@ UnitHealth Superloop::health() const {
   h.rx_unauthenticated_commands = commands_.unauthenticated_total();
   h.starts = starts_;
   h.unclean_starts = unclean_starts_;
+  h.calibration_page = static_cast<std::uint8_t>(calibration_page_);
   if (pca_) h.pwm_i2c_errors = pca_->counters().bus_nacks + pca_->counters().bus_errors;
   h.signing = static_cast<std::uint8_t>((publisher_.signing() ? 1u : 0u) | (commands_.accepts_unsigned() ? 0u : 2u));
   h.calibration_id = estimator_.config().calibration_id;

@@ -1,5 +1,5 @@
 driftless_add_gtest(firmware_config_tests
-  SOURCES config_file_test.cpp calibration_file_test.cpp
+  SOURCES config_file_test.cpp calibration_file_test.cpp calibration_page_test.cpp
   LIBS driftless::unit_config
   LABELS firmware)
 target_compile_definitions(firmware_config_tests PRIVATE

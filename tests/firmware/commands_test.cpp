@@ -95,6 +95,21 @@ TEST(FirmwareCommands, TheHeartbeatIsOneAGroundStationListsAndAComponentOneWhenC
   }
 }
 
+// A board's calibration page: what became of it reaches the laptop in every DRIFTLESS_STATUS, so a
+// refused page is seen, not just an uncalibrated stream.
+TEST(FirmwareCommands, TheStatusSaysWhatBecameOfTheCalibrationPage) {
+  for (const fw::CalibrationPageState state :
+       {fw::CalibrationPageState::not_used, fw::CalibrationPageState::loaded, fw::CalibrationPageState::bad_crc}) {
+    LaptopLink link;
+    SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 6, &link);
+    if (state != fw::CalibrationPageState::not_used) run.loop->set_calibration_page(state);
+    ASSERT_TRUE(run.start()) << run.last_error;
+    run.run_for(2.0);
+    ASSERT_GT(link.last_status.time_usec, 0u) << "a DRIFTLESS_STATUS arrived";
+    EXPECT_EQ(link.last_status.calibration_page, static_cast<std::uint8_t>(state)) << fw::to_string(state);
+  }
+}
+
 TEST(FirmwareCommands, AppliedAnsweredAndGarbageCountedNotFatal) {
   LaptopLink link;
   SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 6, &link);

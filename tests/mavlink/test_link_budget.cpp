@@ -13,7 +13,7 @@ TEST(MavlinkLinkBudget, FrameSizesIncludeTwelveBytesOfFraming) {
   EXPECT_EQ(worst_case_frame_bytes(msg::DriftlessRawSample::info), 94U);  // 82 + 10 header + 2 CRC
   EXPECT_EQ(worst_case_frame_bytes(msg::HighresImu::info), 75U);
   EXPECT_EQ(worst_case_frame_bytes(msg::Heartbeat::info), 21U);
-  EXPECT_EQ(worst_case_frame_bytes(msg::DriftlessStatus::info), 154U);  // 142 + 12
+  EXPECT_EQ(worst_case_frame_bytes(msg::DriftlessStatus::info), 155U);  // 143 + 12
 }
 
 TEST(MavlinkLinkBudget, RawSamplesAt200HzDoNotFit115200Baud) {
@@ -32,14 +32,14 @@ TEST(MavlinkLinkBudget, FullSetAt200HzFits921600Baud) {
                                        {&msg::DriftlessBias::info, 10.0},
                                        {&msg::DriftlessStatus::info, 1.0},
                                        {&msg::Heartbeat::info, 1.0}}};
-  // 18800 + 15000 + 1160 + 154 + 21 bytes/s
+  // 18800 + 15000 + 1160 + 155 + 21 bytes/s
   const LinkBudget fast = evaluate_link(streams, 921600);
-  EXPECT_DOUBLE_EQ(fast.load_bytes_per_s, 35135.0);
+  EXPECT_DOUBLE_EQ(fast.load_bytes_per_s, 35136.0);
   EXPECT_TRUE(fast.fits);
   const LinkBudget slow = evaluate_link(streams, 230400);
   EXPECT_FALSE(slow.fits);
-  // With the others kept, HIGHRES_IMU could still have (23040*0.9 - 20135) / 75 Hz.
-  EXPECT_NEAR(max_rate_hz(streams, 1, 230400), (23040.0 * 0.9 - 20135.0) / 75.0, 1e-9);
+  // With the others kept, HIGHRES_IMU could still have (23040*0.9 - 20136) / 75 Hz.
+  EXPECT_NEAR(max_rate_hz(streams, 1, 230400), (23040.0 * 0.9 - 20136.0) / 75.0, 1e-9);
   EXPECT_DOUBLE_EQ(max_rate_hz(streams, 0, 115200), 0.0);  // the others alone exceed 115200
 }
 

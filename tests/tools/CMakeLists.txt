@@ -16,6 +16,7 @@ driftless_add_gtest(tools_tests
     power_cut_test.cpp
     watchdog_test.cpp
     pair_recording_test.cpp
+    calibration_page_tool_test.cpp
   # recv's status line, live feed and --serve address are parts of the program, tested as such.
   LIBS driftless::runfiles driftless::pair_recording driftless::hal_posix driftless::unit_config driftless::recv_parts driftless_app_supervision
   LABELS tools)
@@ -39,9 +40,10 @@ target_compile_definitions(tools_tests PRIVATE
   DRIFTLESS_CALIBRATE_EXE="$<TARGET_FILE:driftless-calibrate>"
   DRIFTLESS_BENCH_EXE="$<TARGET_FILE:driftless-bench>"
   DRIFTLESS_PAIR_RECORDING_EXE="$<TARGET_FILE:driftless-pair-recording>"
+  DRIFTLESS_CALIBRATION_PAGE_EXE="$<TARGET_FILE:driftless-calibration-page>"
   DRIFTLESS_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tools_tests driftless-recv driftless-replay driftless-report driftless driftless-allan driftless-calibrate
-                 driftless-bench driftless-pair-recording)
+                 driftless-bench driftless-pair-recording driftless-calibration-page)
 
 # The live page in a real browser: Debian's Chromium driven by playwright-core, against
 # driftless-recv --serve reading a running simulated unit. Not under a cross build's emulator:

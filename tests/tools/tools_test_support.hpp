@@ -227,7 +227,8 @@ inline const std::vector<ToolProgram>& tool_programs() {
       {"driftless", DRIFTLESS_FIRMWARE_EXE},         {"driftless-calibrate", DRIFTLESS_CALIBRATE_EXE},
       {"driftless-recv", DRIFTLESS_RECV_EXE},        {"driftless-replay", DRIFTLESS_REPLAY_EXE},
       {"driftless-report", DRIFTLESS_REPORT_EXE},    {"driftless-allan", DRIFTLESS_ALLAN_EXE},
-      {"driftless-bench", DRIFTLESS_BENCH_EXE},      {"driftless-pair-recording", DRIFTLESS_PAIR_RECORDING_EXE}};
+      {"driftless-bench", DRIFTLESS_BENCH_EXE},      {"driftless-pair-recording", DRIFTLESS_PAIR_RECORDING_EXE},
+      {"driftless-calibration-page", DRIFTLESS_CALIBRATION_PAGE_EXE}};
   return all;
 }
 

@@ -20,3 +20,8 @@ add_executable(driftless-calibrate src/main.cpp)
 target_link_libraries(driftless-calibrate PRIVATE driftless::calibration_fit driftless::cli)
 target_compile_definitions(driftless-calibrate PRIVATE DRIFTLESS_CALIBRATE_VERSION="${PROJECT_VERSION}")
 driftless_target_options(driftless-calibrate)
+
+# driftless-calibration-page: a calibration file as the board image's flash page.
+add_executable(driftless-calibration-page src/calibration_page_main.cpp)
+target_link_libraries(driftless-calibration-page PRIVATE driftless::unit_config driftless::cli)
+driftless_target_options(driftless-calibration-page)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "driftless/firmware/calibration_page.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/message_info.hpp"
 
@@ -45,6 +46,10 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
   if (counts.unit_starts) {
     summary_line(text, "unit starts", *counts.unit_starts);
     summary_line(text, "  after an unclean end (restarts)", counts.unit_unclean_starts.value_or(0));
+  }
+  if (counts.unit_status && counts.unit_status->calibration_page != 0) {
+    const auto state = static_cast<fw::CalibrationPageState>(counts.unit_status->calibration_page);
+    text += std::string("  the unit's calibration page: ") + fw::to_string(state) + "\n";
   }
   if (const auto& st = counts.unit_status) {
     // What the unit's hardware went through, from its latest STATUS: shown once anything happened.

@@ -45,6 +45,7 @@ struct UnitHealth {
   std::uint32_t rx_unauthenticated_commands = 0;
   std::uint32_t starts = 0;          // DRIFTLESS_STATUS.starts (0: no state kept)
   std::uint32_t unclean_starts = 0;
+  std::uint8_t calibration_page = 0;  // CalibrationPageState: a board's flash page, 0 elsewhere
   std::uint32_t pwm_i2c_errors = 0;  // the PCA9685's driver counters
   // A sensor is not running, its data froze, or the servo watch holds it out: HEARTBEAT says
   // MAV_STATE_CRITICAL.

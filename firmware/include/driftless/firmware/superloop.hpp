@@ -13,6 +13,7 @@
 #include "driftless/drivers/servo.hpp"
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/firmware/board.hpp"
+#include "driftless/firmware/calibration_page.hpp"
 #include "driftless/firmware/command_handler.hpp"
 #include "driftless/firmware/data_ready_edges.hpp"
 #include "driftless/firmware/loop_counters.hpp"
@@ -48,6 +49,8 @@ class Superloop final : public CommandTarget {
     starts_ = starts;
     unclean_starts_ = unclean_starts;
   }
+  // What became of the board's calibration page (a board image's start), for DRIFTLESS_STATUS.
+  void set_calibration_page(CalibrationPageState state) { calibration_page_ = state; }
   // No signing timestamp at or below `timestamp` is used or accepted from now on (the one saved
   // before a restart, so that commands captured before it cannot be replayed).
   void set_signing_floor(std::uint64_t timestamp) {
@@ -133,6 +136,7 @@ class Superloop final : public CommandTarget {
   bool rotation_enabled_ = true;
   std::uint32_t starts_ = 0;
   std::uint32_t unclean_starts_ = 0;
+  CalibrationPageState calibration_page_ = CalibrationPageState::not_used;
   double schedule_time_s_ = 0.0;
   double last_sample_t_s_ = 0.0;
   bool have_sample_ = false;
