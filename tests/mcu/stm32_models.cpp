@@ -61,8 +61,6 @@ void TimerModel::advance(std::uint64_t ticks) {
 
 // --- ExtiModel ----------------------------------------------------------------------------------
 
-ExtiModel::ExtiModel() = default;
-
 std::uint32_t ExtiModel::Exti::read(std::uint32_t offset) {
   switch (offset) {
     case reg::exti::imr: return imr;
@@ -320,8 +318,7 @@ void I2cModel::write(std::uint32_t offset, std::uint32_t value) {
         sr1_ &= ~reg::i2c::sr1_sb;
         sr1_read_since_event_ = false;
         reading_ = (byte & 1u) != 0;
-        addressed_ = (byte >> 1) == target_address;
-        if (!addressed_) {
+        if ((byte >> 1) != target_address) {
           sr1_ |= reg::i2c::sr1_af;
           phase_ = Phase::idle;
           return;
@@ -359,7 +356,7 @@ void I2cModel::reset_peripheral() {
   cr2_ = ccr_ = trise_ = sr1_ = 0;
   msl_ = busy_ = tra_ = sr1_read_since_event_ = false;
   phase_ = Phase::idle;
-  reading_ = addressed_ = false;
+  reading_ = false;
   first_write_byte_ = true;
   dr_full_ = shift_full_ = false;
   last_acked_ = ack_latched_ = true;

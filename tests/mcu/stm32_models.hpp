@@ -64,7 +64,6 @@ class TimerModel final : public hal::mcu::Registers {
 
 class ExtiModel {
  public:
-  ExtiModel();
   RegisterFile gpio;
   RegisterFile syscfg;
   class Exti final : public hal::mcu::Registers {
@@ -175,7 +174,6 @@ class I2cModel final : public hal::mcu::Registers {
   bool sr1_read_since_event_ = false;
   Phase phase_ = Phase::idle;
   bool reading_ = false;
-  bool addressed_ = false;
   bool first_write_byte_ = true;
   std::uint8_t pointer_ = 0;
   bool dr_full_ = false, shift_full_ = false;
