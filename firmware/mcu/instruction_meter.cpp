@@ -1,5 +1,6 @@
 #include "instruction_meter.hpp"
 
+#include "driftless/estimator/geometry.hpp"
 #include "driftless/mavlink/dialect.hpp"
 
 namespace driftless::mcu {
@@ -76,14 +77,40 @@ bool MeteredEdgeInput::level() {
   return line_.level();
 }
 
+namespace {
+
+// The unit's nominal end-point rotations loaded as if a calibration had measured them.
+est::EstimatorConfig with_nominal_calibration(est::EstimatorConfig config) {
+  for (int sensor = 0; sensor < est::kSensorCount; ++sensor) {
+    est::EndpointCalibration ends;
+    ends.angle_rad = {-config.schedule.amplitude_rad, config.schedule.amplitude_rad};
+    for (std::size_t end = 0; end < 2; ++end) {
+      ends.sensor_to_body[end] = est::sensor_to_body<double>(config.geometry, sensor, ends.angle_rad[end]);
+    }
+    config.geometry.endpoints[static_cast<std::size_t>(sensor)] = ends;
+  }
+  config.calibration_id = 1;
+  return config;
+}
+
+}  // namespace
+
+EstimatorStepMeter::EstimatorStepMeter(const est::EstimatorConfig& config, TickCounter& ticks)
+    : estimator_(config), calibrated_(with_nominal_calibration(config)), ticks_(ticks) {}
+
 void EstimatorStepMeter::on_sample(const fw::StreamSample& sample, const fw::UnitEstimatorOutput& out) {
   using F = mav::DriftlessSampleFlags;
   const auto fresh = [&](F flag) { return (sample.sample_flags & static_cast<std::uint16_t>(flag)) != 0; };
   const bool both = fresh(F::gyro1_fresh) && fresh(F::gyro2_fresh);
+  const int single = fresh(F::gyro1_fresh) ? 0 : 1;
   const fw::UnitEstimator::Sample input = est::cast_sample<fw::EstimatorScalar>(sample.input);
-  const std::uint64_t before = ticks_.now();
-  const fw::UnitEstimatorOutput& copy = both ? estimator_.step(input) : estimator_.step_single(fresh(F::gyro1_fresh) ? 0 : 1, input);
+  std::uint64_t before = ticks_.now();
+  const fw::UnitEstimatorOutput& copy = both ? estimator_.step(input) : estimator_.step_single(single, input);
   ticks_spent_ += ticks_.now() - before;
+  before = ticks_.now();
+  if (both) calibrated_.step(input);
+  else calibrated_.step_single(single, input);
+  calibrated_ticks_spent_ += ticks_.now() - before;
   ++steps_;
   if (copy.flags != out.flags || copy.gyro_radps != out.gyro_radps || copy.accel_mps2 != out.accel_mps2) agreed_ = false;
 }

@@ -67,20 +67,27 @@ class MeteredEdgeInput final : public hal::EdgeInput {
   SimulationTime& time_;
 };
 
-// Steps a copy of the unit's estimator on each sample the loop processed, and times that step.
+// Steps copies of the unit's estimator on each sample the loop processed, and times those steps:
+// one with the loop's own configuration, whose output must match the loop's, and one as a
+// calibrated unit runs (the nominal end points loaded as a calibration: the landing states, the
+// gyro's view of them and the step detectors on), the configuration a board with its calibration
+// page spends its time in.
 class EstimatorStepMeter final : public fw::SampleObserver {
  public:
-  EstimatorStepMeter(const est::EstimatorConfig& config, TickCounter& ticks) : estimator_(config), ticks_(ticks) {}
+  EstimatorStepMeter(const est::EstimatorConfig& config, TickCounter& ticks);
   void on_sample(const fw::StreamSample& sample, const fw::UnitEstimatorOutput& out) override;
   std::uint64_t ticks() const { return ticks_spent_; }
+  std::uint64_t calibrated_ticks() const { return calibrated_ticks_spent_; }
   std::uint64_t steps() const { return steps_; }
   // Whether the copy's output matched the loop's every time (it must: same inputs, same code).
   bool agreed() const { return agreed_; }
 
  private:
   fw::UnitEstimator estimator_;
+  fw::UnitEstimator calibrated_;
   TickCounter& ticks_;
   std::uint64_t ticks_spent_ = 0;
+  std::uint64_t calibrated_ticks_spent_ = 0;
   std::uint64_t steps_ = 0;
   bool agreed_ = true;
 };

@@ -93,7 +93,8 @@ int run() {
   board.run_until(loop, hal::deadline_after(loop.boot_time(), duration_s));
   const std::uint64_t loop_ticks = ticks.now() - loop_start;
   const std::uint32_t allocations_in_loop = mcu::heap_allocations() - allocations_at_start;
-  const std::uint64_t firmware_ticks = loop_ticks - (simulation.inside - simulation_start) - step_meter.ticks();
+  const std::uint64_t firmware_ticks =
+      loop_ticks - (simulation.inside - simulation_start) - step_meter.ticks() - step_meter.calibrated_ticks();
   const bool drained = loop.drain_link();
 
   std::printf("driftless-m4f-sim: %s scenario, %s sensors, seed %d, %.1f s of unit time, uncalibrated\n",
@@ -110,6 +111,9 @@ int run() {
                 "estimator step %.0f, whole loop without the simulation %.0f\n",
                 instructions_per_tick, static_cast<double>(step_meter.ticks()) * instructions_per_tick / samples,
                 static_cast<double>(firmware_ticks) * instructions_per_tick / samples);
+    std::printf("  estimator step as a calibrated unit runs it (the nominal end points as its calibration: landing "
+                "states, step detectors on) %.0f\n",
+                static_cast<double>(step_meter.calibrated_ticks()) * instructions_per_tick / samples);
   } else {
     std::printf("  instructions per dual sample: not measured (SysTick did not count; run QEMU with -icount shift=0)\n");
   }
