@@ -18,7 +18,9 @@ template <typename Scalar>
 Estimator<Scalar>::Estimator(const EstimatorConfig& config)
     : config_(config),
       nominal_dt_s_(1.0 / config.sample_rate_hz),
+      nominal_dt_(static_cast<Scalar>(nominal_dt_s_)),
       correction_{sensor_correction<Scalar>(config.sensor_calibration[0]), sensor_correction<Scalar>(config.sensor_calibration[1])},
+      sensor_to_body_(config.geometry),
       settle_(config.schedule.settle_s),
       gyro_(config.gyro, nominal_dt_s_),
       accel_(config.accel, nominal_dt_s_, landing_sigma_in_use(config)),
@@ -30,11 +32,9 @@ Estimator<Scalar>::Estimator(const EstimatorConfig& config)
       accel_tuner_(config.noise_tuning, nominal_dt_s_, combined_density(config.accel)) {}
 
 template <typename Scalar>
-void Estimator<Scalar>::tune_noise(NoiseTuner& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first,
+void Estimator<Scalar>::tune_noise(NoiseTuner<Scalar>& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first,
                                    const Vec3T<Scalar>& second) {
-  const Vec3T<double> a = first.template cast<double>();
-  const Vec3T<double> b = second.template cast<double>();
-  if (!tuner.add(a - b, 0.5 * (a + b)) || !tuner.tuned()) return;
+  if (!tuner.add(first - second, Scalar(0.5) * (first + second)) || !tuner.tuned()) return;
   const double density = tuner.density();
   filter.set_measurement_variance(static_cast<Scalar>(density * density / nominal_dt_s_));
 }
@@ -64,7 +64,7 @@ void Estimator<Scalar>::watch_servos(double t_s) {
 
 template <typename Scalar>
 Mat3T<Scalar> Estimator<Scalar>::to_body(int sensor, Scalar command_rad) const {
-  return sensor_to_body<Scalar>(config_.geometry, sensor, command_rad + accel_.landing_angle(sensor));
+  return sensor_to_body_.at(sensor, command_rad + accel_.landing_angle(sensor));
 }
 
 template <typename Scalar>
@@ -86,8 +86,8 @@ typename BiasFilter<Scalar>::LandingColumns Estimator<Scalar>::landing_columns(
   // A landing error δ_i turns sensor i's reading of the specific force f by δ_i about u_i; f is
   // the two sensors' mean (their biases are far below the g that makes δ observable).
   const Vec3T<Scalar> force_b = Scalar(0.5) * (accel_b[0] + accel_b[1]);
-  columns.col(0) = -config_.geometry.axis[0].template cast<Scalar>().cross(force_b);
-  columns.col(1) = config_.geometry.axis[1].template cast<Scalar>().cross(force_b);
+  columns.col(0) = -sensor_to_body_.axis(0).cross(force_b);
+  columns.col(1) = sensor_to_body_.axis(1).cross(force_b);
   return columns;
 }
 
@@ -99,8 +99,8 @@ void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Sca
   const Vec3T<Scalar> rate2 = gyro_b[1] - rotation[1] * gyro_.bias(1);
   const Vec3T<Scalar> omega_b = Scalar(0.5) * (rate1 + rate2);
   typename BiasFilter<Scalar>::LandingColumns columns;
-  columns.col(0) = -config_.geometry.axis[0].template cast<Scalar>().cross(omega_b);
-  columns.col(1) = config_.geometry.axis[1].template cast<Scalar>().cross(omega_b);
+  columns.col(0) = -sensor_to_body_.axis(0).cross(omega_b);
+  columns.col(1) = sensor_to_body_.axis(1).cross(omega_b);
   // Only while the unit turns by more than 1 °/s across a servo axis (at the Earth rate the
   // columns carry nothing), and only once ω̂ is known better than one sample's noise (not at
   // start-up, before the schedule has shown the filter each bias on its own, nor right after a
@@ -122,18 +122,18 @@ void Estimator<Scalar>::observe_landings_through_gyro(const std::array<Vec3T<Sca
 }
 
 template <typename Scalar>
-bool Estimator<Scalar>::look_for_step(StepDetector& detector, const BiasUpdate& update, BiasFilter<Scalar>& filter) {
+bool Estimator<Scalar>::look_for_step(StepDetector<Scalar>& detector, const BiasUpdateT<Scalar>& update, BiasFilter<Scalar>& filter) {
   // Only steps below the gate: a step above it is the gate's recovery's to re-acquire, and a gross
   // fault (a servo far off its command) the gate's and the servo watch's, so rejected innovations
   // and the time after a recovery are not fed. Uncalibrated, each schedule state has an innovation
   // mean of its own that it would take for steps (docs/estimator.md, "Bias steps below the gate").
   if (!step_detection_) return false;
-  if (update.recovered) detector.hold_off(kStepHoldOffTimeConstants * config_.step_detector.time_constant_s);
+  if (update.recovered) detector.hold_off(static_cast<Scalar>(kStepHoldOffTimeConstants * config_.step_detector.time_constant_s));
   if (!update.accepted) return detector.on();
   const std::uint32_t alarms_before = detector.detections();
-  const bool on = detector.update(Vec3T<double>(update.whitened.data()), Vec3T<double>(update.innovation.data()), nominal_dt_s_);
+  const bool on = detector.update(update.whitened, update.innovation, nominal_dt_);
   if (config_.step_detector.widen && detector.detections() != alarms_before) {
-    filter.widen_biases(static_cast<Scalar>(config_.step_detector.widen_factor * detector.innovation_mean().norm()));
+    filter.widen_biases(static_cast<Scalar>(config_.step_detector.widen_factor * static_cast<double>(detector.innovation_mean().norm())));
     out_.flags |= output_flags::filter_recovered;
   }
   return on;
@@ -256,7 +256,7 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     if (config_.noise_tuning.enabled) {
       if (!(tuner_command_rad_[k] == sample.command_rad[k])) {
         tuner_command_rad_[k] = sample.command_rad[k];
-        tuner_rotation_[k] = sensor_to_body<Scalar>(config_.geometry, static_cast<int>(k), sample.command_rad[k]);
+        tuner_rotation_[k] = sensor_to_body_.at(static_cast<int>(k), sample.command_rad[k]);
       }
       tuner_b[k].gyro.noalias() = tuner_rotation_[k] * c.gyro;
       tuner_b[k].accel.noalias() = tuner_rotation_[k] * c.accel;
@@ -278,8 +278,8 @@ const typename Estimator<Scalar>::Output& Estimator<Scalar>::step(const Sample& 
     }
     out_.flags |= output_flags::filter_updated;
     observe_landings_through_gyro(gyro_b, rotation);
-    const BiasUpdate g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);
-    const BiasUpdate a = accel_.update(accel_b[0] - accel_b[1], rotation[0], rotation[1], landing_columns(accel_b));
+    const BiasUpdateT<Scalar> g = gyro_.update(gyro_b[0] - gyro_b[1], rotation[0], rotation[1]);
+    const BiasUpdateT<Scalar> a = accel_.update(accel_b[0] - accel_b[1], rotation[0], rotation[1], landing_columns(accel_b));
     if (!g.accepted) out_.flags |= output_flags::gyro_rejected;
     if (!a.accepted) out_.flags |= output_flags::accel_rejected;
     if (g.recovered || a.recovered) out_.flags |= output_flags::filter_recovered;

@@ -6,6 +6,17 @@
 #include <limits>
 
 namespace driftless::est {
+namespace {
+
+// h·P·hᵀ from hu = h·U, coefficient by coefficient. Written as a plain product, 3×14 by 14×3 is
+// large enough for Eigen to take its blocked matrix-product kernel, which cost the 14-state filter
+// some 1 700 instructions a sample on a Cortex-M4F.
+template <typename Scalar, int N>
+Mat3T<Scalar> innovation_covariance(const Eigen::Matrix<Scalar, 3, N>& hu, const Eigen::Matrix<Scalar, N, 1>& d) {
+  return (hu * d.asDiagonal()).lazyProduct(hu.transpose());
+}
+
+}  // namespace
 
 template <typename Scalar, bool T, bool L>
 FixedBiasFilter<Scalar, T, L>::FixedBiasFilter(const BiasFilterConfig& config, Scalar measurement_variance,
@@ -97,13 +108,14 @@ void FixedBiasFilter<Scalar, T, L>::renew_landing(int sensor) {
 }
 
 template <typename Scalar, bool T, bool L>
-BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+BiasUpdateT<Scalar> FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
                                                  const LandingColumns& landing_columns) {
   Jacobian h;
+  h.template block<3, 3>(0, bias_offset(0)) = r1;
+  h.template block<3, 3>(0, bias_offset(1)) = -r2;
   if constexpr (T) {
-    h.template leftCols<12>() << r1, -r2, r1 * delta_t_[0], -r2 * delta_t_[1];
-  } else {
-    h.template leftCols<6>() << r1, -r2;
+    h.template block<3, 3>(0, coefficient_offset(0)) = r1 * delta_t_[0];
+    h.template block<3, 3>(0, coefficient_offset(1)) = -r2 * delta_t_[1];
   }
   if constexpr (L) {
     h.template rightCols<kSensorCount>() = landing_columns;
@@ -114,20 +126,20 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
   const Vec3 innovation =
       difference - h.template leftCols<kLandingOffset>() * x_.template head<kLandingOffset>();
   const Jacobian hu = p_.times_u(h);
-  Mat3 s = hu * p_.d().asDiagonal() * hu.transpose();
+  Mat3 s = innovation_covariance(hu, p_.d());
   s.diagonal().array() += measurement_variance_;
   const Eigen::LLT<Mat3> s_llt(s);
-  BiasUpdate result;
-  result.nis = static_cast<double>(innovation.dot(s_llt.solve(innovation)));
-  for (int i = 0; i < 3; ++i) result.innovation[static_cast<std::size_t>(i)] = static_cast<double>(innovation[i]);
+  BiasUpdateT<Scalar> result;
+  result.nis = innovation.dot(s_llt.solve(innovation));
+  result.innovation = innovation;
   if (s_llt.info() == Eigen::Success) {
-    const Vec3 whitened = s_llt.matrixL().solve(innovation);
-    for (int i = 0; i < 3; ++i) result.whitened[static_cast<std::size_t>(i)] = static_cast<double>(whitened[i]);
+    result.whitened = s_llt.matrixL().solve(innovation);
   } else {
-    result.whitened.fill(std::numeric_limits<double>::quiet_NaN());
+    result.whitened.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
   }
 
-  if (s_llt.info() != Eigen::Success || !(result.nis <= config_.gate_chi2)) {
+  // In double as configured, so that the float build gates exactly where the double one would.
+  if (s_llt.info() != Eigen::Success || !(static_cast<double>(result.nis) <= config_.gate_chi2)) {
     ++rejected_;
     if (++consecutive_rejections_ >= config_.max_consecutive_rejections) {
       widen_biases(static_cast<Scalar>(config_.recovery_sigma));
@@ -136,7 +148,7 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
     return result;
   }
 
-  apply_axes(h, innovation, measurement_variance_);
+  apply_axes(h, hu, innovation, measurement_variance_);
 
   ++accepted_;
   consecutive_rejections_ = 0;
@@ -145,14 +157,16 @@ BiasUpdate FixedBiasFilter<Scalar, T, L>::update(const Vec3& difference, const M
 }
 
 template <typename Scalar, bool T, bool L>
-void FixedBiasFilter<Scalar, T, L>::apply_axes(const Jacobian& h, const Vec3& innovation, Scalar variance) {
+void FixedBiasFilter<Scalar, T, L>::apply_axes(const Jacobian& h, const Jacobian& hu, const Vec3& innovation, Scalar variance) {
   // With independent noise per axis, three scalar updates in turn are the vector update; each
-  // axis's innovation is taken against the state the axes before it have moved.
+  // axis's innovation is taken against the state the axes before it have moved. The first axis
+  // finds U as the gate saw it, so its h·U is the gate's.
   State change = State::Zero();
   for (int axis = 0; axis < 3; ++axis) {
     const Scalar remaining = innovation(axis) - (h.row(axis) * change).value();
     Scalar innovation_variance = Scalar(0);
-    const State gain = p_.update(h.row(axis), variance, innovation_variance);
+    const State gain = axis == 0 ? p_.update_projected(hu.row(0), variance, innovation_variance)
+                                 : p_.update(h.row(axis), variance, innovation_variance);
     change += gain * remaining;
   }
   x_ += change;
@@ -172,17 +186,17 @@ void FixedBiasFilter<Scalar, T, L>::observe_landing(const Vec3& residual, const 
     // the axes can go in one after another; the gate's residualᵀS⁻¹residual is unchanged by it.
     const Eigen::LLT<Mat3> noise_llt(noise);
     if (noise_llt.info() != Eigen::Success) return;
-    Jacobian h = Jacobian::Zero();
-    h.template rightCols<kSensorCount>() = columns;
-    const Jacobian h_white = noise_llt.matrixL().solve(h);
+    // Only the landing columns are not zero; L⁻¹ of the rest is zero.
+    Jacobian h_white = Jacobian::Zero();
+    h_white.template rightCols<kSensorCount>() = noise_llt.matrixL().solve(columns);
     const Vec3 residual_white = noise_llt.matrixL().solve(residual);
     const Jacobian hu = p_.times_u(h_white);
-    Mat3 s = hu * p_.d().asDiagonal() * hu.transpose();
+    Mat3 s = innovation_covariance(hu, p_.d());
     s.diagonal().array() += Scalar(1);
     const Eigen::LLT<Mat3> s_llt(s);
     if (s_llt.info() != Eigen::Success) return;
     if (!(residual_white.dot(s_llt.solve(residual_white)) <= config_.gate_chi2)) return;
-    apply_axes(h_white, residual_white, Scalar(1));
+    apply_axes(h_white, hu, residual_white, Scalar(1));
   } else {
     static_cast<void>(residual);
     static_cast<void>(columns);
@@ -195,7 +209,7 @@ typename FixedBiasFilter<Scalar, T, L>::BiasMap FixedBiasFilter<Scalar, T, L>::c
   requires T
 {
   BiasMap t = BiasMap::Zero();
-  t.template leftCols<6>().setIdentity();
+  t.template block<6, 6>(0, kBiasOffset).setIdentity();
   t.template block<3, 3>(0, coefficient_offset(0)).diagonal().setConstant(delta_t_[0]);
   t.template block<3, 3>(3, coefficient_offset(1)).diagonal().setConstant(delta_t_[1]);
   return t;
@@ -204,7 +218,7 @@ typename FixedBiasFilter<Scalar, T, L>::BiasMap FixedBiasFilter<Scalar, T, L>::c
 template <typename Scalar, bool T, bool L>
 typename FixedBiasFilter<Scalar, T, L>::Vec6 FixedBiasFilter<Scalar, T, L>::state() const {
   if constexpr (T) return current_bias_map() * x_;
-  else return x_.template head<6>();
+  else return x_.template segment<6>(kBiasOffset);
 }
 
 template <typename Scalar, bool T, bool L>
@@ -213,7 +227,7 @@ typename FixedBiasFilter<Scalar, T, L>::Mat6 FixedBiasFilter<Scalar, T, L>::cova
     return p_.projected(current_bias_map());
   } else {
     BiasMap t = BiasMap::Zero();
-    t.template leftCols<6>().setIdentity();
+    t.template block<6, 6>(0, kBiasOffset).setIdentity();
     return p_.projected(t);
   }
 }

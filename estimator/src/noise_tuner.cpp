@@ -16,30 +16,35 @@ constexpr double kOutlierRatio = 20.0;
 constexpr double kDensityRange = 8.0;
 }  // namespace
 
-NoiseTuner::NoiseTuner(const NoiseTuningConfig& config, double sample_interval_s, double configured_density)
+template <typename Scalar>
+NoiseTuner<Scalar>::NoiseTuner(const NoiseTuningConfig& config, double sample_interval_s, double configured_density)
     : config_(config),
       cluster_samples_(static_cast<std::uint32_t>(std::max(2.0, std::round(config.cluster_s / sample_interval_s)))),
       configured_density_(configured_density) {
   cluster_s_ = cluster_samples_ * sample_interval_s;
 }
 
-void NoiseTuner::break_stretch() {
+template <typename Scalar>
+void NoiseTuner<Scalar>::break_stretch() {
   difference_sum_.setZero();
   mean_sum_.setZero();
   in_cluster_ = 0;
   have_previous_ = false;
 }
 
-double NoiseTuner::running_density() const {
+template <typename Scalar>
+double NoiseTuner<Scalar>::running_density() const {
   return std::max(std::sqrt(allan_variance_ * cluster_s_), configured_density_ / kDensityRange);
 }
 
-double NoiseTuner::density() const {
+template <typename Scalar>
+double NoiseTuner<Scalar>::density() const {
   if (!tuned()) return configured_density_;
   return std::min(running_density(), configured_density_ * kDensityRange);
 }
 
-bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean) {
+template <typename Scalar>
+bool NoiseTuner<Scalar>::add(const Vec3& difference, const Vec3& mean) {
   if (!config_.enabled) return false;
   if (!difference.allFinite() || !mean.allFinite()) {
     break_stretch();
@@ -48,11 +53,16 @@ bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean)
   difference_sum_ += difference;
   mean_sum_ += mean;
   if (++in_cluster_ < cluster_samples_) return false;
-  const Vec3T<double> difference_mean = difference_sum_ / cluster_samples_;
-  const Vec3T<double> mean_mean = mean_sum_ / cluster_samples_;
+  const Vec3T<double> difference_mean = difference_sum_.template cast<double>() / cluster_samples_;
+  const Vec3T<double> mean_mean = mean_sum_.template cast<double>() / cluster_samples_;
   difference_sum_.setZero();
   mean_sum_.setZero();
   in_cluster_ = 0;
+  return add_cluster(difference_mean, mean_mean);
+}
+
+template <typename Scalar>
+bool NoiseTuner<Scalar>::add_cluster(const Vec3T<double>& difference_mean, const Vec3T<double>& mean_mean) {
   const bool had_previous = have_previous_;
   const Vec3T<double> previous_difference = previous_difference_;
   const Vec3T<double> previous_mean = previous_mean_;
@@ -81,5 +91,8 @@ bool NoiseTuner::add(const Vec3T<double>& difference, const Vec3T<double>& mean)
   allan_variance_ += weight * (allan_variance - allan_variance_);
   return true;
 }
+
+template class NoiseTuner<double>;
+template class NoiseTuner<float>;
 
 }  // namespace driftless::est

@@ -28,7 +28,7 @@ struct Feed {
 // `dwells` stretches of white noise of `density` in the difference (and half as much in the mean),
 // each with an offset of its own; `extra(k, d, m)` may add to the k-th sample of a stretch.
 template <typename Extra>
-void feed_dwells(NoiseTuner& tuner, Feed& feed, int dwells, double density, Extra&& extra) {
+void feed_dwells(NoiseTuner<double>& tuner, Feed& feed, int dwells, double density, Extra&& extra) {
   for (int d = 0; d < dwells; ++d) {
     tuner.break_stretch();
     const Vec3T<double> offset = feed.white(1.0) * 1e-1;  // a different bias combination per dwell
@@ -45,7 +45,7 @@ void nothing(int, Vec3T<double>&, Vec3T<double>&) {}
 
 TEST(EstimatorNoiseTuner, FindsTheDensityOfWhiteNoise) {
   for (const double truth : {0.5 * kConfigured, 2.0 * kConfigured}) {
-    NoiseTuner tuner(NoiseTuningConfig{}, kDt, kConfigured);
+    NoiseTuner<double> tuner(NoiseTuningConfig{}, kDt, kConfigured);
     Feed feed;
     EXPECT_EQ(tuner.density(), kConfigured);
     feed_dwells(tuner, feed, 100, truth, nothing);  // 7 pairs per dwell
@@ -57,8 +57,32 @@ TEST(EstimatorNoiseTuner, FindsTheDensityOfWhiteNoise) {
   }
 }
 
+// The float build sums in float, and an accelerometer's sums carry gravity and the bias difference
+// beside the noise: it must find what the double tuner finds from the same samples.
+TEST(EstimatorNoiseTuner, InFloatItFindsWhatDoubleFinds) {
+  constexpr double kAccelDensity = 5.5e-3;  // √2 × 3.92e-3 m/s²/√Hz
+  NoiseTuner<double> in_double(NoiseTuningConfig{}, kDt, kAccelDensity);
+  NoiseTuner<float> in_float(NoiseTuningConfig{}, kDt, kAccelDensity);
+  Feed feed;
+  const Vec3T<double> gravity(0.0, 0.0, 9.80665);
+  for (int d = 0; d < 100; ++d) {
+    in_double.break_stretch();
+    in_float.break_stretch();
+    const Vec3T<double> offset = feed.white(1.0) * 5e-2;  // biases apart by some 0.7 m/s²
+    for (int k = 0; k < kSamplesPerDwell; ++k) {
+      const Vec3T<double> difference = offset + feed.white(kAccelDensity);
+      const Vec3T<double> mean = gravity + feed.white(0.5 * kAccelDensity);
+      in_double.add(difference, mean);
+      in_float.add(difference.cast<float>(), mean.cast<float>());
+    }
+  }
+  ASSERT_TRUE(in_double.tuned());
+  EXPECT_EQ(in_float.pairs_used(), in_double.pairs_used());
+  EXPECT_NEAR(in_float.density(), in_double.density(), 1e-3 * in_double.density());
+}
+
 TEST(EstimatorNoiseTuner, APairThatSawTheUnitTurnIsRefused) {
-  NoiseTuner tuner(NoiseTuningConfig{}, kDt, kConfigured);
+  NoiseTuner<double> tuner(NoiseTuningConfig{}, kDt, kConfigured);
   Feed feed;
   // The unit's rate ramps by 0.01 rad/s per second; a 1 % scale residual puts 1 % of it in the
   // difference, several times the noise between two clusters.
@@ -73,7 +97,7 @@ TEST(EstimatorNoiseTuner, APairThatSawTheUnitTurnIsRefused) {
 }
 
 TEST(EstimatorNoiseTuner, AStepIsNotNoise) {
-  NoiseTuner tuner(NoiseTuningConfig{}, kDt, kConfigured);
+  NoiseTuner<double> tuner(NoiseTuningConfig{}, kDt, kConfigured);
   Feed feed;
   feed_dwells(tuner, feed, 60, kConfigured, nothing);
   ASSERT_TRUE(tuner.tuned());
@@ -88,7 +112,7 @@ TEST(EstimatorNoiseTuner, AStepIsNotNoise) {
 }
 
 TEST(EstimatorNoiseTuner, NoiseFreeOrBrokenInputCannotTakeTheNoiseAway) {
-  NoiseTuner tuner(NoiseTuningConfig{}, kDt, kConfigured);
+  NoiseTuner<double> tuner(NoiseTuningConfig{}, kDt, kConfigured);
   Feed feed;
   feed_dwells(tuner, feed, 60, 0.0, nothing);
   ASSERT_TRUE(tuner.tuned());
@@ -103,7 +127,7 @@ TEST(EstimatorNoiseTuner, NoiseFreeOrBrokenInputCannotTakeTheNoiseAway) {
 TEST(EstimatorNoiseTuner, OffItNeverTunes) {
   NoiseTuningConfig config;
   config.enabled = false;
-  NoiseTuner tuner(config, kDt, kConfigured);
+  NoiseTuner<double> tuner(config, kDt, kConfigured);
   Feed feed;
   feed_dwells(tuner, feed, 60, 3.0 * kConfigured, nothing);
   EXPECT_FALSE(tuner.tuned());

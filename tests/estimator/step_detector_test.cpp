@@ -21,7 +21,7 @@ Vec3T<double> unit_normal(std::mt19937_64& rng) {
 }
 
 TEST(EstimatorStepDetector, WhiteInnovationsNeverAlarm) {
-  StepDetector detector{StepDetectorConfig{}};
+  StepDetector<double> detector{StepDetectorConfig{}};
   std::mt19937_64 rng(3);
   double largest = 0.0;
   for (long k = 0; k < 2'000'000; ++k) {  // 10 000 s at 200 Hz
@@ -34,7 +34,7 @@ TEST(EstimatorStepDetector, WhiteInnovationsNeverAlarm) {
 }
 
 TEST(EstimatorStepDetector, ALastingMeanAlarmsOnceAndMeasuresTheStep) {
-  StepDetector detector{StepDetectorConfig{}};
+  StepDetector<double> detector{StepDetectorConfig{}};
   std::mt19937_64 rng(4);
   for (long k = 0; k < 20'000; ++k) detector.update(unit_normal(rng), unit_normal(rng), kDt);
   ASSERT_EQ(detector.detections(), 0u);
@@ -54,7 +54,7 @@ TEST(EstimatorStepDetector, ALastingMeanAlarmsOnceAndMeasuresTheStep) {
 }
 
 TEST(EstimatorStepDetector, OutliersAndNonFiniteInnovationsCannotAlarm) {
-  StepDetector detector{StepDetectorConfig{}};
+  StepDetector<double> detector{StepDetectorConfig{}};
   std::mt19937_64 rng(5);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (long k = 0; k < 20'000; ++k) {
@@ -67,7 +67,7 @@ TEST(EstimatorStepDetector, OutliersAndNonFiniteInnovationsCannotAlarm) {
 }
 
 TEST(EstimatorStepDetector, ResetForgetsTheMean) {
-  StepDetector detector{StepDetectorConfig{}};
+  StepDetector<double> detector{StepDetectorConfig{}};
   for (long k = 0; k < 1'000; ++k) detector.update(Vec3T<double>(2.0, 0.0, 0.0), Vec3T<double>(2.0, 0.0, 0.0), kDt);
   ASSERT_TRUE(detector.on());
   detector.reset();

@@ -186,7 +186,7 @@ void print_result(const Settings& s, replay::InputKind kind, const replay::Repla
   print_vector("accel 2", estimator.accel_filter().bias(1), kMilliG, "mg");
   if (config.estimator.noise_tuning.enabled) {
     // Per sensor, as the configuration's noise_density: both sensors alike (only their sum is seen).
-    const auto describe = [](const char* name, const est::NoiseTuner& tuner, double scale, const char* unit) {
+    const auto describe = [](const char* name, const auto& tuner, double scale, const char* unit) {
       const double configured = tuner.configured_density() / std::sqrt(2.0);
       const double in_use = tuner.density() / std::sqrt(2.0);
       std::printf("  %-22s %12.4g %s (configured %.4g; %s, %u cluster pairs, %u refused)\n", name, in_use * scale, unit,

@@ -36,7 +36,7 @@ class BiasFilter {
   void predict(Scalar dt_s) { visit([dt_s](auto& f) { f.predict(dt_s); }); }
   // See FixedBiasFilter::observe_temperature.
   void observe_temperature(int sensor, Scalar temp_c) { visit([&](auto& f) { f.observe_temperature(sensor, temp_c); }); }
-  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+  BiasUpdateT<Scalar> update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
                     const LandingColumns& landing_columns = LandingColumns::Zero()) {
     return visit([&](auto& f) { return f.update(difference, r1, r2, landing_columns); });
   }

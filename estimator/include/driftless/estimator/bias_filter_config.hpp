@@ -37,13 +37,16 @@ struct BiasFilterConfig {
   double temperature_deadband_c = 0.25;
 };
 
-struct BiasUpdate {
+// In the filter's scalar: the step detector that reads it runs in that scalar too.
+template <typename Scalar>
+struct BiasUpdateT {
   bool accepted = false;
   bool recovered = false;  // this rejection triggered the covariance widening
-  double nis = 0.0;        // normalised innovation squared νᵀ S⁻¹ ν
+  Scalar nis = 0;          // normalised innovation squared νᵀ S⁻¹ ν
   // L⁻¹ν with S = LLᵀ: unit white noise while the model holds (NaN if S was not positive definite).
-  std::array<double, 3> whitened{};
-  std::array<double, 3> innovation{};  // ν itself, in the measurement's units
+  Vec3T<Scalar> whitened = Vec3T<Scalar>::Zero();
+  Vec3T<Scalar> innovation = Vec3T<Scalar>::Zero();  // ν itself, in the measurement's units
 };
+using BiasUpdate = BiasUpdateT<double>;
 
 }  // namespace driftless::est

@@ -99,14 +99,15 @@ class Estimator {
   const ServoWatch<Scalar>& servo_watch() const { return watch_; }
   const EstimatorConfig& config() const { return config_; }
   std::uint32_t timing_anomalies() const { return timing_anomalies_; }
-  const StepDetector& gyro_step_detector() const { return gyro_step_; }
-  const StepDetector& accel_step_detector() const { return accel_step_; }
-  const NoiseTuner& gyro_noise_tuner() const { return gyro_tuner_; }
-  const NoiseTuner& accel_noise_tuner() const { return accel_tuner_; }
+  const StepDetector<Scalar>& gyro_step_detector() const { return gyro_step_; }
+  const StepDetector<Scalar>& accel_step_detector() const { return accel_step_; }
+  const NoiseTuner<Scalar>& gyro_noise_tuner() const { return gyro_tuner_; }
+  const NoiseTuner<Scalar>& accel_noise_tuner() const { return accel_tuner_; }
 
  private:
   EstimatorConfig config_;
   double nominal_dt_s_;
+  Scalar nominal_dt_;  // the same in the estimator's scalar, for what runs on every sample
   struct CorrectedSensor {
     Vec3T<Scalar> gyro;
     Vec3T<Scalar> accel;
@@ -114,26 +115,27 @@ class Estimator {
   CorrectedSensor correct(std::size_t sensor, const Sample& sample) const;
 
   std::array<SensorCorrectionT<Scalar>, kSensorCount> correction_;
+  SensorToBody<Scalar> sensor_to_body_;
   SettleTracker settle_;
   BiasFilter<Scalar> gyro_;
   BiasFilter<Scalar> accel_;
   ServoWatch<Scalar> watch_;
   bool step_detection_;  // StepDetectorConfig::run_uncalibrated
-  StepDetector gyro_step_;
-  StepDetector accel_step_;
-  NoiseTuner gyro_tuner_;
-  NoiseTuner accel_tuner_;
+  StepDetector<Scalar> gyro_step_;
+  StepDetector<Scalar> accel_step_;
+  NoiseTuner<Scalar> gyro_tuner_;
+  NoiseTuner<Scalar> accel_tuner_;
   // R_i at the commanded angle without the landing estimate, which moves within a dwell as the
   // filter learns it: the tuners' difference must change only by noise. Cached per command.
   std::array<Scalar, kSensorCount> tuner_command_rad_{std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
   std::array<Mat3T<Scalar>, kSensorCount> tuner_rotation_{Mat3T<Scalar>::Identity(), Mat3T<Scalar>::Identity()};
   // Feeds one settled sample's difference and mean to a tuner; once it has an estimate, that
   // filter's measurement variance follows it.
-  void tune_noise(NoiseTuner& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first, const Vec3T<Scalar>& second);
+  void tune_noise(NoiseTuner<Scalar>& tuner, BiasFilter<Scalar>& filter, const Vec3T<Scalar>& first, const Vec3T<Scalar>& second);
   void advance_time(double t_s);
   // Feeds one filter's update to its step detector; on a new alarm widens that filter (if
   // configured). Returns whether a step is seen now.
-  bool look_for_step(StepDetector& detector, const BiasUpdate& update, BiasFilter<Scalar>& filter);
+  bool look_for_step(StepDetector<Scalar>& detector, const BiasUpdateT<Scalar>& update, BiasFilter<Scalar>& filter);
   // The servo watch on a sample where both servos are at rest; a servo found turning settles again.
   void watch_servos(double t_s);
   // The settle state, and a fresh landing for every servo whose command changed.

@@ -62,7 +62,7 @@ class FixedBiasFilter {
   // reading) keeps the last finite ΔT. Does nothing without temperature coefficients.
   void observe_temperature(int sensor, Scalar temp_c);
   // `landing_columns`: ∂y/∂δ, column i for servo i (ignored without landing angles).
-  BiasUpdate update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
+  BiasUpdateT<Scalar> update(const Vec3& difference, const Mat3& r1, const Mat3& r2,
                     const LandingColumns& landing_columns = LandingColumns::Zero());
   // Servo `sensor` was commanded to move: wherever it lands is new (does nothing without landing angles).
   void renew_landing(int sensor);
@@ -99,8 +99,9 @@ class FixedBiasFilter {
   // Maps the 12-state to the current biases: [I₆, diag(ΔT1·I₃, ΔT2·I₃)].
   BiasMap current_bias_map() const
     requires TemperatureCoefficients;
-  // The accepted measurement h·x + n, n of variance `variance` on each axis independently.
-  void apply_axes(const Jacobian& h, const Vec3& innovation, Scalar variance);
+  // The accepted measurement h·x + n, n of variance `variance` on each axis independently; `hu`
+  // is h·U with the factors as they are on entry.
+  void apply_axes(const Jacobian& h, const Jacobian& hu, const Vec3& innovation, Scalar variance);
 
   BiasFilterConfig config_;
   Scalar measurement_variance_;

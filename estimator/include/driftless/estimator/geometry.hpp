@@ -52,4 +52,24 @@ Mat3T<Scalar> rotation_about(const Vec3T<Scalar>& unit_axis, Scalar angle_rad);
 template <typename Scalar>
 Mat3T<Scalar> sensor_to_body(const Geometry& geometry, int sensor, Scalar angle_rad);
 
+// The geometry in the estimator's scalar, converted once: a float build evaluates R_i(θ) on
+// every sample, and a Cortex-M4F converts each double of the Geometry in software (44 conversions
+// a sample). at() is sensor_to_body() to the last bit: the same values, the same expression.
+template <typename Scalar>
+class SensorToBody {
+ public:
+  explicit SensorToBody(const Geometry& geometry);
+  Mat3T<Scalar> at(int sensor, Scalar angle_rad) const;
+  const Vec3T<Scalar>& axis(int sensor) const { return axis_[static_cast<std::size_t>(sensor)]; }
+
+ private:
+  struct Ends {
+    std::array<Scalar, 2> angle_rad;
+    std::array<Mat3T<Scalar>, 2> sensor_to_body;
+  };
+  std::array<Vec3T<Scalar>, kSensorCount> axis_;
+  std::array<Mat3T<Scalar>, kSensorCount> mounting_;
+  std::array<std::optional<Ends>, kSensorCount> ends_;
+};
+
 }  // namespace driftless::est

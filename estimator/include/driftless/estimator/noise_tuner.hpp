@@ -30,8 +30,12 @@ struct NoiseTuningConfig {
   std::uint32_t memory_pairs = 2000;
 };
 
+// The samples are summed in the estimator's scalar (on a Cortex-M4F double is software, and the
+// sums run on every sample); each cluster's means and everything after them are double.
+template <typename Scalar>
 class NoiseTuner {
  public:
+  using Vec3 = Vec3T<Scalar>;
   // `configured_density`: √(N1² + N2²) of the configuration, the starting point and the scale of
   // the motion test until an estimate exists.
   NoiseTuner(const NoiseTuningConfig& config, double sample_interval_s, double configured_density);
@@ -40,7 +44,7 @@ class NoiseTuner {
   void break_stretch();
   // One sample of a settled dwell: the difference and the two sensors' mean, both in B. Returns
   // true when it completed a cluster pair that was counted.
-  bool add(const Vec3T<double>& difference, const Vec3T<double>& mean);
+  bool add(const Vec3& difference, const Vec3& mean);
 
   // √(N1² + N2²) per axis, units/√Hz: the estimate once min_pairs are counted (held within 1/8 and
   // 8 times the configured), else the configured.
@@ -53,13 +57,15 @@ class NoiseTuner {
  private:
   // √(AVAR·τ) of the pairs counted so far, not below the bottom of the range.
   double running_density() const;
+  // The cluster just completed, its means against the one before.
+  bool add_cluster(const Vec3T<double>& difference_mean, const Vec3T<double>& mean_mean);
 
   NoiseTuningConfig config_;
   double cluster_s_;
   std::uint32_t cluster_samples_;
   double configured_density_;
-  Vec3T<double> difference_sum_ = Vec3T<double>::Zero();
-  Vec3T<double> mean_sum_ = Vec3T<double>::Zero();
+  Vec3 difference_sum_ = Vec3::Zero();
+  Vec3 mean_sum_ = Vec3::Zero();
   std::uint32_t in_cluster_ = 0;
   bool have_previous_ = false;
   Vec3T<double> previous_difference_ = Vec3T<double>::Zero();
@@ -68,5 +74,8 @@ class NoiseTuner {
   std::uint32_t pairs_used_ = 0;
   std::uint32_t pairs_refused_ = 0;
 };
+
+extern template class NoiseTuner<double>;
+extern template class NoiseTuner<float>;
 
 }  // namespace driftless::est

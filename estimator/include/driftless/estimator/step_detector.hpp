@@ -35,33 +35,42 @@ struct StepDetectorConfig {
   bool run_uncalibrated = false;
 };
 
+// In the estimator's scalar: on a Cortex-M4F double is software, and this runs on every sample.
+template <typename Scalar>
 class StepDetector {
  public:
-  explicit StepDetector(const StepDetectorConfig& config) : config_(config) {}
+  using Vec3 = Vec3T<Scalar>;
+  explicit StepDetector(const StepDetectorConfig& config);
 
   // One innovation, whitened and as it is, `dt_s` after the previous one; returns whether a step
   // is seen now.
-  bool update(const Vec3T<double>& whitened, const Vec3T<double>& innovation, double dt_s);
+  bool update(const Vec3& whitened, const Vec3& innovation, Scalar dt_s);
   void reset();
   // Forgets the mean and ignores the next `seconds` of innovations (counted by update's dt_s):
   // after the gate's own recovery, which has widened the filter for a step above the gate.
-  void hold_off(double seconds);
+  void hold_off(Scalar seconds);
 
   bool on() const { return on_; }
-  double statistic() const { return statistic_; }
+  Scalar statistic() const { return statistic_; }
   std::uint32_t detections() const { return detections_; }  // times it came on
   // The innovations' running mean in their own units: at an alarm, about the size of the step.
-  const Vec3T<double>& innovation_mean() const { return innovation_mean_; }
+  const Vec3& innovation_mean() const { return innovation_mean_; }
 
  private:
-  StepDetectorConfig config_;
-  Vec3T<double> mean_ = Vec3T<double>::Zero();
-  Vec3T<double> innovation_mean_ = Vec3T<double>::Zero();
-  double mean_variance_ = 0.0;  // per axis, of `mean_` from unit white noise
-  double statistic_ = 0.0;
-  double hold_off_s_ = 0.0;
+  // The configuration's figures, converted to the scalar once.
+  Scalar time_constant_s_;
+  Scalar threshold_;
+  Scalar clip_;
+  Vec3 mean_ = Vec3::Zero();
+  Vec3 innovation_mean_ = Vec3::Zero();
+  Scalar mean_variance_ = 0;  // per axis, of `mean_` from unit white noise
+  Scalar statistic_ = 0;
+  Scalar hold_off_s_ = 0;
   bool on_ = false;
   std::uint32_t detections_ = 0;
 };
+
+extern template class StepDetector<double>;
+extern template class StepDetector<float>;
 
 }  // namespace driftless::est

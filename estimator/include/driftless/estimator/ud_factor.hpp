@@ -105,7 +105,12 @@ class UdFactor {
   // One scalar measurement z = h·x + v, var(v) = r > 0: updates U and D and returns the gain K
   // (x ← x + K·(z − h·x̂)); `innovation_variance` receives h·P·hᵀ + r.
   Vector update(const Row& h, Scalar r, Scalar& innovation_variance) {
-    const Row f = times_u<1>(h);
+    return update_projected(times_u<1>(h), r, innovation_variance);
+  }
+
+  // The same update given f = h·U with the factors as they are now (a caller that has just formed
+  // h·U for its gate need not form it again).
+  Vector update_projected(const Row& f, Scalar r, Scalar& innovation_variance) {
     Vector gain_unscaled = Vector::Zero();
     Scalar alpha_before = r;
     for (int j = 0; j < N; ++j) {
