@@ -39,6 +39,7 @@ void FixedBiasFilter<Scalar, T, L>::reset() {
     for (int i = 0; i < kSensorCount; ++i) variance(landing_offset(i)) = landing_variance_[static_cast<std::size_t>(i)];
   }
   p_.set_diagonal(variance);
+  pending_bias_dt_s_ = Scalar(0);
   // A new reference with the coefficients forgotten: b alone is the bias at the next reading.
   have_reference_ = {false, false};
   delta_t_ = {Scalar(0), Scalar(0)};
@@ -66,6 +67,18 @@ void FixedBiasFilter<Scalar, T, L>::observe_temperature(int sensor, Scalar temp_
 template <typename Scalar, bool T, bool L>
 void FixedBiasFilter<Scalar, T, L>::predict(Scalar dt_s) {
   if (!(dt_s > Scalar(0))) return;
+  if constexpr (T) {
+    const auto walk = static_cast<Scalar>(config_.temperature_coefficient_walk);
+    for (int i = kCoefficientOffset; i < kCoefficientOffset + 6; ++i) p_.add_variance(i, walk * walk * dt_s);
+  }
+  pending_bias_dt_s_ += dt_s;
+  if (pending_bias_dt_s_ >= static_cast<Scalar>(kBiasWalkInterval_s)) propagate_biases();
+}
+
+template <typename Scalar, bool T, bool L>
+void FixedBiasFilter<Scalar, T, L>::propagate_biases() {
+  const Scalar dt_s = pending_bias_dt_s_;
+  pending_bias_dt_s_ = Scalar(0);
   for (int sensor = 0; sensor < kSensorCount; ++sensor) {
     const auto k = static_cast<Scalar>(config_.bias_random_walk[static_cast<std::size_t>(sensor)]);
     const int first = bias_offset(sensor);
@@ -89,10 +102,6 @@ void FixedBiasFilter<Scalar, T, L>::predict(Scalar dt_s) {
     } else {
       for (int i = first; i < first + 3; ++i) p_.add_variance(i, k * k * dt_s);
     }
-  }
-  if constexpr (T) {
-    const auto walk = static_cast<Scalar>(config_.temperature_coefficient_walk);
-    for (int i = kCoefficientOffset; i < kCoefficientOffset + 6; ++i) p_.add_variance(i, walk * walk * dt_s);
   }
 }
 

@@ -5,7 +5,10 @@
 //
 // Without temperature coefficients the state is x = [b1; b2] in R⁶, each bias in its own sensor
 // frame. With them each bias also has a coefficient, bias_i(t) = b_i + k_i·(T_i(t) − T_i,ref), so
-// x = [b1; b2; k1; k2] in R¹² and H = [R1, −R2, R1ΔT1, −R2ΔT2]. T_i,ref is sensor i's temperature at
+// x = [k1; k2; b1; b2] in R¹² and H = [R1ΔT1, −R2ΔT2, R1, −R2]. The coefficients come first because
+// their random walk goes in on every sample, and adding variance to state i of the factorised P
+// costs O(i²) (ud_factor.hpp); the biases' far slower walk is gathered and goes in every
+// kBiasWalkInterval_s. T_i,ref is sensor i's temperature at
 // the first sample with a finite temperature after a reset; ΔT is what the temperature moved beyond
 // BiasFilterConfig::temperature_deadband_c of it (0 within). bias(), sigma(), state() and
 // covariance() always describe the current bias b + k·ΔT.
@@ -32,14 +35,19 @@ class FixedBiasFilter {
  public:
   // The state layout.
   static constexpr bool kTemperatureCoefficients = TemperatureCoefficients;
-  static constexpr int kBiasOffset = 0;         // b1 (3), b2 (3)
-  static constexpr int kCoefficientOffset = 6;  // k1 (3), k2 (3), with temperature coefficients only
+  static constexpr int kCoefficientOffset = 0;                       // k1 (3), k2 (3), with temperature coefficients only
+  static constexpr int kBiasOffset = TemperatureCoefficients ? 6 : 0;  // b1 (3), b2 (3)
   static constexpr bool kLandingAngles = LandingAngles;
   static constexpr int kLandingOffset = TemperatureCoefficients ? 12 : 6;  // δ1, δ2, with landing angles only
   static constexpr int kStates = kLandingOffset + (LandingAngles ? 2 : 0);
   static constexpr int bias_offset(int sensor) { return kBiasOffset + 3 * sensor; }
   static constexpr int coefficient_offset(int sensor) { return kCoefficientOffset + 3 * sensor; }
   static constexpr int landing_offset(int sensor) { return kLandingOffset + sensor; }
+  // The biases' random walk (and Gauss–Markov decay) is applied once this much time has gathered:
+  // per sample it adds some 1e-4 of their settled variance (K·dt/N: K the walk, N the difference's
+  // noise density), so gathering 50 ms of it leaves the filter short of at most 0.2 % of that
+  // variance, while it saves an O(n²) update per bias per sample.
+  static constexpr double kBiasWalkInterval_s = 0.05;
 
   using Vec3 = Vec3T<Scalar>;
   using Mat3 = Mat3T<Scalar>;
@@ -96,9 +104,11 @@ class FixedBiasFilter {
   std::uint32_t recoveries() const { return recoveries_; }
 
  private:
-  // Maps the 12-state to the current biases: [I₆, diag(ΔT1·I₃, ΔT2·I₃)].
+  // Maps the 12-state to the current biases: [diag(ΔT1·I₃, ΔT2·I₃), I₆].
   BiasMap current_bias_map() const
     requires TemperatureCoefficients;
+  // Adds the biases' wander over the time gathered since the last time.
+  void propagate_biases();
   // The accepted measurement h·x + n, n of variance `variance` on each axis independently; `hu`
   // is h·U with the factors as they are on entry.
   void apply_axes(const Jacobian& h, const Jacobian& hu, const Vec3& innovation, Scalar variance);
@@ -108,8 +118,8 @@ class FixedBiasFilter {
   std::array<Scalar, kSensorCount> landing_variance_;
   State x_;
   // P as U·D·Uᵀ (ud_factor.hpp): in single precision P itself loses its positive definiteness.
-  // The biases come first, the states that receive process noise on every sample.
   UdFactor<Scalar, kStates> p_;
+  Scalar pending_bias_dt_s_ = 0;  // time whose bias wander is not in p_ yet
   std::array<bool, kSensorCount> have_reference_{};
   std::array<Scalar, kSensorCount> reference_c_{};
   std::array<Scalar, kSensorCount> delta_t_{};
