@@ -53,7 +53,12 @@ std::unique_ptr<TlogRecorder> attach_recorder(const Options& o, fw::Superloop& l
 
 void start_unit(const Options& o, fw::Superloop& loop, Unit& unit) {
   std::string error;
-  if (!loop.start(error)) throw cli::Stop{cli::kBadInput, error};
+  if (!loop.start(error)) {
+    // The laptop on the link, and the recording, learn why there is no stream.
+    loop.report_not_started(error);
+    static_cast<void>(loop.drain_link());
+    throw cli::Stop{cli::kBadInput, error};
+  }
   unit.loop_started(loop, o.duration_s / 2.0);
 }
 

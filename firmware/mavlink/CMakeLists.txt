@@ -54,6 +54,7 @@ add_library(driftless_mavlink
   src/link_budget.cpp
   src/signing.cpp
   src/sha256.cpp
+  src/status_text.cpp
   ${DRIFTLESS_MAVLINK_DIALECT_HEADER})
 add_library(driftless::mavlink ALIAS driftless_mavlink)
 target_include_directories(driftless_mavlink PUBLIC

@@ -9,7 +9,8 @@
 // configuration is the built-in one (firmware/include/driftless/firmware/unit_config.hpp); the
 // calibration comes from the page in flash sector 1 (driftless-calibration-page writes it), and
 // the stream's DRIFTLESS_STATUS.calibration_page says whether it was loaded or why it was refused
-// (the unit then runs uncalibrated). docs/mcu.md says how to wire, flash and receive.
+// (the unit then runs uncalibrated). Until its chips answer it says why in a STATUSTEXT every
+// second. docs/mcu.md says how to wire, flash and receive.
 #include <optional>
 #include <string>
 
@@ -114,8 +115,12 @@ int main() {
   const fw::Board board{.i2c = &bus, .clock = &clock, .data_ready = {&data_ready1, &data_ready2}, .link = &link};
   fw::Superloop& loop = g_loop.emplace(board, config);
   loop.set_calibration_page(page);
-  // Sensors still powering up, or not wired: try again every second until they answer.
+  // Sensors still powering up, or not wired: try again every second until they answer, and say on
+  // the link what is missing (HEARTBEAT critical, DRIFTLESS_STATUS, the error as a STATUSTEXT).
   std::string error;
-  while (!loop.start(error)) clock.sleep_until(clock.now() + hal::kNsPerSecond);
+  while (!loop.start(error)) {
+    loop.report_not_started(error);
+    clock.sleep_until(clock.now() + hal::kNsPerSecond);
+  }
   for (;;) loop.iterate();
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "driftless/mavlink/dialect.hpp"
+#include "driftless/mavlink/status_text.hpp"
 
 namespace driftless::fw {
 namespace {
@@ -211,6 +212,11 @@ void StreamPublisher::publish_command_ack(std::uint16_t command, std::uint8_t re
   m.target_system = target_system;
   m.target_component = target_component;
   queue(m);
+}
+
+void StreamPublisher::publish_text(mav::MavSeverity severity, std::string_view text) {
+  if (++text_id_ == 0) text_id_ = 1;  // 0 means "a single chunk"
+  mav::status_text_chunks(severity, text, text_id_, [&](const mav::msg::Statustext& m) { queue(m); });
 }
 
 }  // namespace driftless::fw

@@ -125,6 +125,26 @@ bool Superloop::start(std::string& error) {
   return true;
 }
 
+void Superloop::report_not_started(std::string_view error) {
+  publish_periodic(0);
+  publisher_.publish_text(mav::MavSeverity::critical, error);
+  if (board_.link != nullptr) tx_.flush(*board_.link);
+}
+
+void Superloop::publish_periodic(std::uint16_t output_flags) {
+  const hal::TimeNs now = board_.clock->now();
+  if (publisher_.signing() || commands_.checks_signatures()) {
+    const std::uint64_t signing_now = signing_time();
+    publisher_.set_signing_time(signing_now);
+    commands_.advance_signing_time(signing_now);
+  }
+  publisher_.publish_periodic(since_boot_usec(now), estimator_, health(), counters_, output_flags);
+}
+
+std::uint64_t Superloop::since_boot_usec(hal::TimeNs t) const {
+  return static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, t - boot_ns_) / 1000);
+}
+
 void Superloop::iterate() {
   ++counters_.iterations;
   wait_for_data();
@@ -150,14 +170,7 @@ void Superloop::iterate() {
     while (pairer_.pop_single(i, single)) process(i == 0 ? &single : nullptr, i == 1 ? &single : nullptr);
   }
 
-  const hal::TimeNs now = board_.clock->now();
-  const auto now_usec = static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, now - boot_ns_) / 1000);
-  if (publisher_.signing() || commands_.checks_signatures()) {
-    const std::uint64_t signing_now = signing_time();
-    publisher_.set_signing_time(signing_now);
-    commands_.advance_signing_time(signing_now);
-  }
-  publisher_.publish_periodic(now_usec, estimator_, health(), counters_, last_output_flags_);
+  publish_periodic(last_output_flags_);
   if (board_.link != nullptr) {
     tx_.flush(*board_.link);
     commands_.poll(*board_.link, *this, publisher_);
@@ -341,7 +354,7 @@ void Superloop::process(const drv::ImuSample* first, const drv::ImuSample* secon
   const std::array<const drv::ImuSample*, 2> sensor{first, second};
   const hal::TimeNs t_ns = first != nullptr ? first->timestamp : second->timestamp;
   StreamSample s;
-  s.time_usec = static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, t_ns - boot_ns_) / 1000);
+  s.time_usec = since_boot_usec(t_ns);
   // Division by 1e6 is correctly rounded, so a recording's "t_s" text parses back to this double.
   const double t_s = static_cast<double>(s.time_usec) / 1e6;
   if (have_sample_ && rotation_enabled_) schedule_time_s_ += t_s - last_sample_t_s_;

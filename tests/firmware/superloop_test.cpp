@@ -4,10 +4,13 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "driftless/estimator/schedule.hpp"
 #include "driftless/mavlink/dialect.hpp"
+#include "driftless/mavlink/parser.hpp"
+#include "driftless/mavlink/status_text.hpp"
 #include "sim_run.hpp"
 
 namespace driftless::test {
@@ -317,6 +320,43 @@ TEST(FirmwareSuperloop, MissingSensorIsAClearStartError) {
                                 "imu.address2 in the configuration."),
             std::string::npos)
       << run.last_error;
+}
+
+// A unit that cannot start is not silent: a board retries and says why on its link every time.
+TEST(FirmwareSuperloop, AUnitThatCannotStartSaysWhyOnItsLink) {
+  class Laptop final : public hal::ByteStream {
+   public:
+    hal::StreamResult write(std::span<const std::uint8_t> bytes) override {
+      parser.feed(bytes, [&](const mav::Frame& f) {
+        if (const auto h = mav::decode<mav::msg::Heartbeat>(f)) heartbeats.push_back(*h);
+        if (mav::decode<mav::msg::DriftlessStatus>(f)) ++statuses;
+        if (const auto t = mav::decode<mav::msg::Statustext>(f)) {
+          texts.add(*t, [&](const mav::StatusText& text) { said.emplace_back(text.text); });
+        }
+      });
+      return {hal::StreamResult::Status::ok, bytes.size()};
+    }
+    hal::StreamResult read(std::span<std::uint8_t>) override { return {hal::StreamResult::Status::would_block, 0}; }
+    mav::Parser parser;
+    mav::StatusTextAssembler texts;
+    std::vector<mav::msg::Heartbeat> heartbeats;
+    int statuses = 0;
+    std::vector<std::string> said;
+  } laptop;
+  SimRun run(SimRun::scenario("lab", sim::UnitPreset::ideal), fw::UnitConfig{}, 1, &laptop,
+             [](sim::SimUnitConfig& unit) { unit.imu_address = {0x68, 0x6A}; });  // nothing answers at 0x69
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    ASSERT_FALSE(run.start());
+    run.loop->report_not_started(run.last_error);
+    run.unit.clock().sleep_until(run.unit.clock().now() + hal::kNsPerSecond);
+  }
+  ASSERT_EQ(laptop.said.size(), 3u);
+  for (const std::string& text : laptop.said) EXPECT_EQ(text, run.last_error);
+  EXPECT_GT(run.last_error.size(), mav::kStatusTextChunkLength) << "the test should cover chunking";
+  ASSERT_FALSE(laptop.heartbeats.empty());
+  EXPECT_EQ(laptop.heartbeats.back().system_status, static_cast<std::uint8_t>(mav::MavState::critical));
+  EXPECT_GT(laptop.statuses, 0);
+  EXPECT_EQ(run.loop->tx().queued_bytes(), 0u) << "handed to the link, not left queued";
 }
 
 TEST(FirmwareSuperloop, MissingPwmChipIsAClearStartError) {

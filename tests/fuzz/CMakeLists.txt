@@ -33,7 +33,7 @@ driftless_add_fuzzer(fuzz_allan_csv LIBS driftless::allan)
 
 # Writes the seed corpus from the project's own encoder and writers (not run by CI: the corpus is
 # committed). Rebuild it with: cmake --build --preset fuzz --target driftless_fuzz_seeds &&
-#   build-fuzz/fuzz/driftless_fuzz_seeds tests/fuzz/corpus
+#   build-fuzz/fuzz/driftless_fuzz_seeds . tests/fuzz/corpus
 add_executable(driftless_fuzz_seeds write_seed_corpus.cpp)
 target_link_libraries(driftless_fuzz_seeds PRIVATE driftless::recording driftless::unit_config)
 driftless_target_options(driftless_fuzz_seeds)

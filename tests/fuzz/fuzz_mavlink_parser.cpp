@@ -7,7 +7,8 @@
 // verifies) really overlaps it; feeding byte by byte and all at once must agree on frames and
 // counters. A parser holding a signing key, on the same bytes and a
 // clean signed frame after them, delivers no signed frame whose signature does not verify, and
-// its byte-wise and whole-buffer feeding agree too.
+// its byte-wise and whole-buffer feeding agree too. Every STATUSTEXT delivered goes through the
+// receiver's chunk reassembly.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include "driftless/mavlink/encoder.hpp"
 #include "driftless/mavlink/parser.hpp"
 #include "driftless/mavlink/signing.hpp"
+#include "driftless/mavlink/status_text.hpp"
 #include "fuzz_check.hpp"
 
 namespace {
@@ -154,6 +156,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < frames.size(); ++i)
     FUZZ_CHECK(same_frame(frames[i], delivered[i].frame), "byte-wise and whole-buffer frames agree");
   FUZZ_CHECK(same_stats(whole.stats(), byte_wise.stats()), "byte-wise and whole-buffer counters agree");
+
+  // Whatever STATUSTEXT chunks arrive, in whatever order, the receiver's reassembly stays within
+  // its buffer and a single-frame text is whole.
+  StatusTextAssembler texts;
+  std::size_t texts_delivered = 0;
+  const auto check_text = [&](const StatusText& t) {
+    ++texts_delivered;
+    FUZZ_CHECK(t.text.size() <= kStatusTextMaxChunks * kStatusTextChunkLength, "a reassembled text fits its buffer");
+  };
+  for (const Frame& f : frames) {
+    const auto m = decode<msg::Statustext>(f);
+    if (!m) continue;
+    const std::size_t before = texts_delivered;
+    texts.add(*m, check_text);
+    if (m->id == 0) FUZZ_CHECK(texts_delivered > before, "a single-frame text is delivered at once");
+  }
+  texts.finish(check_text);
 
   SigningKey key{};
   for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(0xA5 ^ (7 * i));

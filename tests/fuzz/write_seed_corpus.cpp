@@ -16,6 +16,7 @@
 #include "driftless/mavlink/crc.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
+#include "driftless/mavlink/status_text.hpp"
 #include "driftless/recording/run_writers.hpp"
 #include "driftless/recording/tlog.hpp"
 
@@ -83,6 +84,13 @@ void mavlink_seeds(const fs::path& dir) {
   write_file(dir / "signed_then_heartbeat", [&] {
     Bytes b = signed_frame(encoder);
     append(b, frame(encoder, mav::msg::Heartbeat{}));
+    return b;
+  }());
+  write_file(dir / "status_texts", [&] {  // a text in three chunks, then one that fits a frame
+    Bytes b;
+    const auto add = [&](const mav::msg::Statustext& m) { append(b, frame(encoder, m)); };
+    mav::status_text_chunks(mav::MavSeverity::critical, std::string(120, 'w'), 4, add);
+    mav::status_text_chunks(mav::MavSeverity::info, "short", 0, add);
     return b;
   }());
   write_file(dir / "noise_between_frames", [&] {

@@ -18,6 +18,7 @@ driftless_add_gtest(mavlink_tests
     test_tlog.cpp
     test_link_budget.cpp
     test_signing.cpp
+    test_status_text.cpp
   LIBS driftless::mavlink driftless::recording ${NETTLE_LIBRARY}
   LABELS mavlink)
 target_include_directories(mavlink_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${NETTLE_INCLUDE_DIR})

@@ -48,6 +48,7 @@ TEST(MavlinkCrc, GeneratedCrcExtraMatchesPublishedValues) {
   EXPECT_EQ(msg::RawImu::info.crc_extra, 144);
   EXPECT_EQ(msg::CommandLong::info.crc_extra, 152);
   EXPECT_EQ(msg::CommandAck::info.crc_extra, 143);
+  EXPECT_EQ(msg::Statustext::info.crc_extra, 83);
 }
 
 TEST(MavlinkCrc, GeneratedPayloadLengths) {

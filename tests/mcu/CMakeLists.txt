@@ -28,9 +28,10 @@ if(DRIFTLESS_MCU_IMAGE_DIR)
   # One process for the suite: QEMU runs the image once, and every test reads that run.
   add_test(NAME mcu.qemu_image COMMAND mcu_qemu_image_tests)
   set_tests_properties(mcu.qemu_image PROPERTIES LABELS "mcu;qemu" TIMEOUT 1500)
-  # The board image on QEMU's STM32F405 machine: boots and brings the chip up (the script says what it checks).
+  # The board image on QEMU's STM32F405 machine: boots, brings the chip up and says on its link why
+  # it cannot start (the script says what it checks).
   add_test(NAME mcu.board_image_boots
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/board_image_boot_test.sh ${DRIFTLESS_QEMU_SYSTEM_ARM}
-      ${DRIFTLESS_MCU_IMAGE_DIR}/driftless-m4f.elf ${CMAKE_CURRENT_BINARY_DIR}/board-boot)
+      ${DRIFTLESS_MCU_IMAGE_DIR}/driftless-m4f.elf ${CMAKE_CURRENT_BINARY_DIR}/board-boot $<TARGET_FILE:driftless-recv>)
   set_tests_properties(mcu.board_image_boots PROPERTIES LABELS "mcu;qemu" TIMEOUT 60)
 endif()

@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "driftless/hal/posix/serial_port.hpp"
+#include "driftless/mavlink/encoder.hpp"
+#include "driftless/mavlink/status_text.hpp"
 #include "driftless/recording/tlog.hpp"
 #include "driftless/runfiles/run_readers.hpp"
 #include "tools_test_support.hpp"
@@ -129,6 +131,40 @@ TEST(ToolsRecv, RefusedInputLeavesNoEmptyOutputs) {
   EXPECT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "notes.txt") + " --out " + quoted(dir / "kept"), dir), 1);
   EXPECT_TRUE(fs::exists(dir / "kept" / "mine.txt"));
   EXPECT_FALSE(fs::exists(dir / "kept" / "corrected.csv"));
+}
+
+// A unit that cannot start sends its reason every second (HEARTBEAT critical, STATUSTEXT in
+// chunks) and no samples: recv shows each text once as it comes and lists it with how often.
+TEST(ToolsRecv, TheUnitsTextsAreShownOnceEachAndListedWithHowOftenTheyCame) {
+  const fs::path dir = scratch_dir();
+  const std::string why =
+      "sensor 2 (MPU6050 at I2C address 0x69) did not start: no answer (WHO_AM_I read 0x00, expected 0x68). Check its "
+      "wiring and power, that AD0 is high for this address, and imu.address2 in the configuration.";
+  mav::Encoder unit(1, 200);
+  std::vector<std::uint8_t> bytes;
+  const auto send = [&](const auto& message) {
+    std::array<std::uint8_t, mav::max_frame_length_v2> frame{};
+    const std::size_t n = unit.encode(message, frame);
+    bytes.insert(bytes.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  for (std::uint16_t attempt = 1; attempt <= 3; ++attempt) {
+    mav::msg::Heartbeat heartbeat;
+    heartbeat.system_status = static_cast<std::uint8_t>(mav::MavState::critical);
+    send(heartbeat);
+    mav::status_text_chunks(mav::MavSeverity::critical, why, attempt, send);
+  }
+  mav::status_text_chunks(mav::MavSeverity::warning, "a second, short text", 0, send);
+  write_bytes(dir / "no_start.bin", bytes);
+  ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "no_start.bin") + " --out " + quoted(dir / "run"), dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::string said = read_text(dir / "stderr.txt");
+  const std::string shown = "driftless-recv: the unit says (critical): " + why + "\n";
+  ASSERT_NE(said.find(shown), std::string::npos) << said;
+  EXPECT_EQ(said.find(shown, said.find(shown) + 1), std::string::npos) << "shown more than once: " << said;
+  EXPECT_NE(said.find("driftless-recv: the unit says (warning): a second, short text\n"), std::string::npos) << said;
+  const std::string summary = read_text(dir / "stdout.txt");
+  EXPECT_NE(summary.find("    critical, 3 x: " + why + "\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("    warning, 1 x: a second, short text\n"), std::string::npos) << summary;
 }
 
 // A stream that lost its tail says where it ends (the last raw sample by sample_seq and time) and

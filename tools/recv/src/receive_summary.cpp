@@ -5,6 +5,7 @@
 #include "driftless/firmware/calibration_page.hpp"
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/message_info.hpp"
+#include "driftless/mavlink/status_text.hpp"
 
 namespace driftless::recv {
 void summary_line(std::string& text, const char* label, unsigned long long value) {
@@ -70,6 +71,17 @@ std::string receive_summary(const mav::ParserStats& stats, const run::StreamRowC
       summary_line(text, "  spurious data-ready edges", st->data_ready_spurious);
       summary_line(text, "  clock steps (time re-based)", st->clock_steps);
     }
+  }
+  if (!counts.unit_messages.empty()) {
+    text += "  texts from the unit (STATUSTEXT), each once with how often it came:\n";
+    for (const run::UnitMessage& m : counts.unit_messages) {
+      const std::string_view severity = mav::to_string(m.severity);
+      char head[48];
+      std::snprintf(head, sizeof head, "    %.*s, %llu x: ", static_cast<int>(severity.size()), severity.data(),
+                    static_cast<unsigned long long>(m.times));
+      text += head + m.text + (m.complete ? "" : " [part of it lost on the link]") + "\n";
+    }
+    if (counts.unit_messages_not_kept > 0) summary_line(text, "  further texts not listed", counts.unit_messages_not_kept);
   }
   summary_line(text, "corrected rows flagged from STATUS", counts.corrected_flags_from_status);
   summary_line(text, "corrected rows without flags", counts.corrected_without_flags);

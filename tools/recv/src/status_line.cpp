@@ -71,6 +71,16 @@ std::string status_text(double frames_per_s, const mav::ParserStats& stats, cons
 StatusLine::StatusLine() : enabled_(::isatty(STDERR_FILENO) == 1), last_draw_(Clock::now()) {}
 
 void StatusLine::update(const mav::ParserStats& stats, const run::StreamRows& rows, bool force) {
+  // What the unit says (a board that cannot start says why every second): each new text once, on a
+  // line of its own, whether or not the status line is drawn.
+  const std::vector<run::UnitMessage>& messages = rows.counts().unit_messages;
+  for (; messages_shown_ < messages.size(); ++messages_shown_) {
+    const run::UnitMessage& m = messages[messages_shown_];
+    const std::string_view severity = mav::to_string(m.severity);
+    std::fprintf(stderr, "%sdriftless-recv: the unit says (%.*s): %s%s\n", enabled_ && drawn_ ? "\r\033[K" : "",
+                 static_cast<int>(severity.size()), severity.data(), m.text.c_str(), m.complete ? "" : " [part of it lost]");
+    drawn_ = false;
+  }
   if (!enabled_) return;
   const Clock::time_point now = Clock::now();
   if (!force && now - last_draw_ < kRedrawInterval) return;

@@ -2,7 +2,7 @@
 // The live one-line status driftless-recv shows on a terminal: frame rate, frames, CRC errors,
 // sequence gaps, the unit's time, the notable output flags and the calibration (from the latest
 // DRIFTLESS_STATUS), the largest bias σ and the latest bias estimates in °/h (gyro) and mg
-// (accelerometer).
+// (accelerometer). Above it, each new text the unit sends (STATUSTEXT).
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -28,6 +28,7 @@ class StatusLine {
   bool drawn_ = false;
   Clock::time_point last_draw_;
   std::uint64_t frames_at_last_draw_ = 0;
+  std::size_t messages_shown_ = 0;  // of StreamRowCounts::unit_messages
 };
 
 }  // namespace driftless::recv

@@ -51,9 +51,29 @@ void StreamRows::on_frame(const mav::Frame& frame) {
       counts_.unit_unclean_starts = status->unclean_starts;
     }
     sink_.status(status_row(*status));
+  } else if (const auto text = mav::decode<mav::msg::Statustext>(frame)) {
+    texts_.add(*text, [&](const mav::StatusText& t) { note_message(t); });
   }
 }
 
-void StreamRows::finish() { flush_pending(); }
+void StreamRows::note_message(const mav::StatusText& text) {
+  sink_.message(text);
+  for (UnitMessage& m : counts_.unit_messages) {
+    if (m.text == text.text && m.severity == text.severity && m.complete == text.complete) {
+      ++m.times;
+      return;
+    }
+  }
+  if (counts_.unit_messages.size() >= StreamRowCounts::kMaxDistinctUnitMessages) {
+    ++counts_.unit_messages_not_kept;
+    return;
+  }
+  counts_.unit_messages.push_back(UnitMessage{text.severity, std::string(text.text), text.complete, 1});
+}
+
+void StreamRows::finish() {
+  flush_pending();
+  texts_.finish([&](const mav::StatusText& t) { note_message(t); });
+}
 
 }  // namespace driftless::run

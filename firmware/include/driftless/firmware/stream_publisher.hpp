@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string_view>
 
 #include "driftless/estimator/estimator.hpp"
 #include "driftless/firmware/estimator_scalar.hpp"
 #include "driftless/firmware/loop_counters.hpp"
 #include "driftless/firmware/tx_queue.hpp"
 #include "driftless/firmware/unit_config.hpp"
+#include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/encoder.hpp"
 #include "driftless/mavlink/link_budget.hpp"
 
@@ -100,6 +102,8 @@ class StreamPublisher {
                         const LoopCounters& counters, std::uint16_t last_output_flags);
   void publish_command_ack(std::uint16_t command, std::uint8_t result, std::uint8_t target_system,
                            std::uint8_t target_component);
+  // A STATUSTEXT, in chunks when it is longer than one frame holds (mavlink/status_text.hpp).
+  void publish_text(mav::MavSeverity severity, std::string_view text);
 
   void set_rates(const StreamRates& rates) { rates_ = rates; }
   const StreamRates& rates() const { return rates_; }
@@ -124,6 +128,7 @@ class StreamPublisher {
   std::uint64_t next_heartbeat_usec_ = 0;
   std::uint64_t next_status_usec_ = 0;
   std::uint64_t samples_seen_ = 0;
+  std::uint16_t text_id_ = 0;  // the last STATUSTEXT id used
 };
 
 }  // namespace driftless::fw

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "driftless/drivers/mpu6050.hpp"
 #include "driftless/drivers/pca9685.hpp"
@@ -37,6 +38,10 @@ class Superloop final : public CommandTarget {
 
   // Brings up both IMUs, the PWM chip and the servos. On failure `error` says what to check.
   bool start(std::string& error);
+  // After a start that failed: HEARTBEAT (critical) and DRIFTLESS_STATUS when due, and `error` as a
+  // STATUSTEXT, handed to the link. A board that retries its start calls it after each attempt, so
+  // that a laptop sees why the unit does not stream (a program that ends calls it once).
+  void report_not_started(std::string_view error);
   // One pass of the loop; returns after at most a few sample periods.
   void iterate();
   // At shutdown: hands the link what is still queued. False if some could not be sent.
@@ -89,6 +94,9 @@ class Superloop final : public CommandTarget {
   void command_servos(const std::array<double, 2>& command);
   // The MAVLink signing timestamp now, from the board's wall clock origin and its clock.
   std::uint64_t signing_time() const;
+  // HEARTBEAT and DRIFTLESS_STATUS when due, on the signing clock when the link is signed.
+  void publish_periodic(std::uint16_t output_flags);
+  std::uint64_t since_boot_usec(hal::TimeNs t) const;
   // Running and its data moving: only then does its sample wait for a partner.
   bool delivering(std::size_t sensor) const;
   void track_jitter(hal::TimeNs edge);

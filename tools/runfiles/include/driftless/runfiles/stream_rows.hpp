@@ -8,9 +8,13 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "driftless/mavlink/dialect.hpp"
 #include "driftless/mavlink/frame.hpp"
+#include "driftless/mavlink/status_text.hpp"
 #include "driftless/recording/run_rows.hpp"
 
 namespace driftless::run {
@@ -23,6 +27,16 @@ class RowSink {
   virtual void raw(const RawRow& row) = 0;
   // Each DRIFTLESS_STATUS; a sink that keeps none ignores it.
   virtual void status(const StatusRow& /*row*/) {}
+  // Each text the unit sent (STATUSTEXT, its chunks put together), every time it came.
+  virtual void message(const mav::StatusText& /*text*/) {}
+};
+
+// A text the unit sent, and how often.
+struct UnitMessage {
+  mav::MavSeverity severity = mav::MavSeverity::info;
+  std::string text;
+  bool complete = true;  // false: a chunk of it was lost on the link
+  std::uint64_t times = 0;
 };
 
 struct StreamRowCounts {
@@ -42,6 +56,11 @@ struct StreamRowCounts {
   std::optional<std::uint32_t> unit_unclean_starts;
   // The latest DRIFTLESS_STATUS's hardware health counters (they only grow on the unit).
   std::optional<mav::msg::DriftlessStatus> unit_status;
+  // The unit's texts, each distinct one once in the order first seen (a unit that cannot start
+  // repeats its reason every second); past kMaxDistinctUnitMessages they are only counted.
+  static constexpr std::size_t kMaxDistinctUnitMessages = 32;
+  std::vector<UnitMessage> unit_messages;
+  std::uint64_t unit_messages_not_kept = 0;
 };
 
 class StreamRows {
@@ -60,6 +79,7 @@ class StreamRows {
 
  private:
   void flush_pending();
+  void note_message(const mav::StatusText& text);
 
   RowSink& sink_;
   StreamRowCounts counts_;
@@ -68,6 +88,7 @@ class StreamRows {
   std::optional<mav::msg::DriftlessStatus> latest_status_;
   std::optional<std::uint64_t> latest_sample_usec_;
   std::optional<std::uint32_t> last_sample_seq_;
+  mav::StatusTextAssembler texts_;
 };
 
 }  // namespace driftless::run
