@@ -78,6 +78,10 @@ int run() {
   simulated.i2c = &bus;
   simulated.clock = &clock;
   simulated.data_ready = {&line1, &line2};
+  // What the firmware itself takes from the heap (the board image's share: there the backends are
+  // static and nothing else allocates), apart from the simulation's.
+  const std::uint32_t allocations_before_loop = mcu::heap_allocations();
+  const auto in_use_before_loop = static_cast<long>(mallinfo().uordblks);
   fw::Superloop& loop = g_loop.emplace(simulated, config);
   static mcu::EstimatorStepMeter step_meter(config.estimator, ticks);
   loop.set_observer(&step_meter);
@@ -87,6 +91,7 @@ int run() {
     return 1;
   }
   const std::uint32_t allocations_at_start = mcu::heap_allocations();
+  const long loop_heap_bytes = static_cast<long>(mallinfo().uordblks) - in_use_before_loop;
   const double duration_s = DRIFTLESS_MCU_SIM_SECONDS;
   const std::uint64_t loop_start = ticks.now();
   const std::uint64_t simulation_start = simulation.inside;
@@ -105,6 +110,8 @@ int run() {
               drained ? "drained" : "left bytes queued");
   std::printf("  heap allocations: %lu while starting, %lu in the loop\n", static_cast<unsigned long>(allocations_at_start),
               static_cast<unsigned long>(allocations_in_loop));
+  std::printf("  of those, the superloop's construction and start: %lu allocations, %ld bytes in use\n",
+              static_cast<unsigned long>(allocations_at_start - allocations_before_loop), loop_heap_bytes);
   const double samples = static_cast<double>(std::max<std::uint64_t>(step_meter.steps(), 1));
   if (instructions_per_tick > 0.0) {
     std::printf("  instructions per dual sample (valid under qemu -icount shift=0; %.2f per SysTick tick): "
