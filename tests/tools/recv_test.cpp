@@ -154,6 +154,7 @@ TEST(ToolsRecv, TheUnitsTextsAreShownOnceEachAndListedWithHowOftenTheyCame) {
     mav::status_text_chunks(mav::MavSeverity::critical, why, attempt, send);
   }
   mav::status_text_chunks(mav::MavSeverity::warning, "a second, short text", 0, send);
+  mav::status_text_chunks(mav::MavSeverity::info, "\x1b[2Jcleared?", 0, send);  // no escape reaches the terminal
   write_bytes(dir / "no_start.bin", bytes);
   ASSERT_EQ(run_tool(DRIFTLESS_RECV_EXE " " + quoted(dir / "no_start.bin") + " --out " + quoted(dir / "run"), dir), 0)
       << read_text(dir / "stderr.txt");
@@ -165,6 +166,8 @@ TEST(ToolsRecv, TheUnitsTextsAreShownOnceEachAndListedWithHowOftenTheyCame) {
   const std::string summary = read_text(dir / "stdout.txt");
   EXPECT_NE(summary.find("    critical, 3 x: " + why + "\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("    warning, 1 x: a second, short text\n"), std::string::npos) << summary;
+  EXPECT_NE(said.find("driftless-recv: the unit says (info): ?[2Jcleared?\n"), std::string::npos) << said;
+  EXPECT_EQ(said.find('\x1b'), std::string::npos) << said;
 }
 
 // A stream that lost its tail says where it ends (the last raw sample by sample_seq and time) and

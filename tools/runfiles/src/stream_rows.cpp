@@ -1,5 +1,7 @@
 #include "driftless/runfiles/stream_rows.hpp"
 
+#include <utility>
+
 #include "driftless/runfiles/mavlink_rows.hpp"
 
 namespace driftless::run {
@@ -58,8 +60,14 @@ void StreamRows::on_frame(const mav::Frame& frame) {
 
 void StreamRows::note_message(const mav::StatusText& text) {
   sink_.message(text);
+  // Kept to be printed: a control character (an escape sequence a damaged or hostile stream could
+  // send to the terminal) becomes '?'.
+  std::string printable(text.text);
+  for (char& c : printable) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  }
   for (UnitMessage& m : counts_.unit_messages) {
-    if (m.text == text.text && m.severity == text.severity && m.complete == text.complete) {
+    if (m.text == printable && m.severity == text.severity && m.complete == text.complete) {
       ++m.times;
       return;
     }
@@ -68,7 +76,7 @@ void StreamRows::note_message(const mav::StatusText& text) {
     ++counts_.unit_messages_not_kept;
     return;
   }
-  counts_.unit_messages.push_back(UnitMessage{text.severity, std::string(text.text), text.complete, 1});
+  counts_.unit_messages.push_back(UnitMessage{text.severity, std::move(printable), text.complete, 1});
 }
 
 void StreamRows::finish() {

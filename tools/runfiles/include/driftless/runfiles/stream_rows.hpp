@@ -34,7 +34,7 @@ class RowSink {
 // A text the unit sent, and how often.
 struct UnitMessage {
   mav::MavSeverity severity = mav::MavSeverity::info;
-  std::string text;
+  std::string text;      // control characters replaced by '?'
   bool complete = true;  // false: a chunk of it was lost on the link
   std::uint64_t times = 0;
 };
