@@ -1,9 +1,11 @@
 #pragma once
-// Little-endian field access for MAVLink payloads, independent of the host byte order.
+// Little-endian field access for MAVLink payloads (and any other byte buffer the unit writes, such
+// as the calibration page), independent of the host byte order.
 #include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 
 namespace driftless::mav {
@@ -23,7 +25,7 @@ using unsigned_of_size_t =
                                           std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>>;
 
 template <typename T>
-constexpr void put_le(PayloadBuffer& out, std::size_t offset, T value) {
+constexpr void put_le(std::span<std::uint8_t> out, std::size_t offset, T value) {
   static_assert(std::is_arithmetic_v<T>);
   using U = unsigned_of_size_t<T>;
   U bits = std::bit_cast<U>(value);
@@ -34,7 +36,7 @@ constexpr void put_le(PayloadBuffer& out, std::size_t offset, T value) {
 }
 
 template <typename T>
-[[nodiscard]] constexpr T get_le(const PayloadBuffer& in, std::size_t offset) {
+[[nodiscard]] constexpr T get_le(std::span<const std::uint8_t> in, std::size_t offset) {
   static_assert(std::is_arithmetic_v<T>);
   using U = unsigned_of_size_t<T>;
   U bits = 0;
